@@ -28,3 +28,23 @@ def small_anatomy():
 @pytest.fixture(scope="session")
 def small_params():
     return SMALL_PARAMS
+
+
+@pytest.fixture(scope="session")
+def small_demos(small_params, tmp_path_factory):
+    """A demo dataset of two scripted (CentrelinePolicy) episodes on the small anatomy: (root, Demos)."""
+    from hysteroguide.datasets import DemoDataset, load_demos
+    from hysteroguide.envs.cervical_passage import CervicalPassageEnv
+    from hysteroguide.envs.scripted import CentrelinePolicy
+
+    root = tmp_path_factory.mktemp("small-demos")
+    env = CervicalPassageEnv(small_params)
+    rec = DemoDataset.create(root, env, algorithm_name="CentrelinePolicy").recorder(env)
+    policy = CentrelinePolicy(env.anatomy)
+    for seed in (1, 2):
+        obs, _ = rec.reset(seed=seed)
+        while True:
+            obs, _, terminated, truncated, _ = rec.step(policy(obs))
+            if terminated or truncated:
+                break
+    return root, load_demos(root)

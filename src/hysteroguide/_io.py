@@ -51,6 +51,12 @@ def savez(path: str | Path, **arrays: np.ndarray) -> Path:
     return write_with(path, writer)
 
 
+def cache_dir() -> Path:
+    """Where meshes and the default expert cohort are cached: ``$HYSTEROGUIDE_CACHE`` or ~/.cache/hysteroguide."""
+    env = os.environ.get("HYSTEROGUIDE_CACHE")
+    return Path(env) if env else Path.home() / ".cache" / "hysteroguide"
+
+
 def json_default(obj: Any) -> Any:
     if isinstance(obj, np.generic):
         return obj.item()

@@ -278,6 +278,185 @@ def _print_cohort(report: dict) -> None:
     console.print(table)
 
 
+# --- agents ---------------------------------------------------------------------------------------------------
+def _demos_for(demos: Path | None, params: AnatomyParams):
+    """Transitions of ``--demos DIR``, or of the default cohort (generated once into the cache, with progress)."""
+    from .datasets import DatasetError, load_demos
+
+    if demos is None:
+        from .experts.generate import default_demos, default_demos_root
+
+        root = default_demos_root(params)
+        if not root.exists():
+            console.print(f"No --demos given: generating the default expert cohort once into {root} …")
+            _build(params)
+            with _progress() as bar:
+                task = bar.add_task("expert trials", total=25)
+                root = default_demos(params, progress=lambda ep: bar.update(task, advance=1))
+        demos = root
+    try:
+        return load_demos(demos).transitions(), demos
+    except DatasetError as exc:
+        fail(str(exc))
+
+
+def _training_bar() -> Progress:
+    return Progress(TextColumn("[bold]{task.description}"), BarColumn(), TextColumn("{task.completed}/{task.total}"),
+                    TextColumn("{task.fields[stats]}"), TimeElapsedColumn(), TimeRemainingColumn(), console=console)
+
+
+@app.command()
+def train(
+    out: OutOpt,
+    preset: Annotated[str, typer.Option(help="Learning process: paper (the seed paper's) or fast (modern).")] = "fast",
+    episodes: Annotated[int | None, typer.Option(help="Training episodes (default: the preset's).")] = None,
+    seed: Annotated[int, typer.Option(help="Run seed (weights, exploration, episode starts).")] = 0,
+    demos: Annotated[Path | None, typer.Option(help="Demo dataset folder ('demos generate --out'); default: the "
+                                                    "synthetic cohort, generated once and cached.")] = None,
+    resume: Annotated[bool, typer.Option("--resume", help="Continue the run in --out from its checkpoint.")] = False,
+    config: Annotated[Path | None, typer.Option(help="TOML file with [sac] and [schedule] tables.")] = None,
+    option: Annotated[list[str] | None, typer.Option("--option", help="Override one setting, e.g. --option "
+                                                    "schedule.eval_every=10 (repeatable).")] = None,
+    anatomy: AnatomyOpt = None,
+    set_: SetOpt = None,
+) -> None:
+    """Train a SAC agent on the cervical passage (pretraining on expert demos, then its own episodes)."""
+    import torch
+
+    from .agents import ConfigError, Trainer, TrainingError, config_from_toml, load_checkpoint
+    from .agents import preset as get_preset
+    from .agents.config import config_from_dict
+
+    torch.set_num_threads(1)
+    try:
+        if resume:
+            from .agents.trainer import CHECKPOINT_FILE
+
+            try:
+                cfg = config_from_dict(load_checkpoint(out / CHECKPOINT_FILE)["config"])
+            except TrainingError as exc:
+                fail(str(exc))
+            if episodes is not None:
+                cfg = cfg.replace(**{"schedule.episodes": episodes})
+        else:
+            cfg = config_from_toml(config) if config is not None else get_preset(preset)
+            changes = {"schedule.seed": seed, **({"schedule.episodes": episodes} if episodes is not None else {})}
+            for item in option or []:
+                key, sep, raw = item.partition("=")
+                if not sep:
+                    raise ConfigError(f"--option {item!r} must look like section.field=value")
+                changes[key.strip()] = _parse_value(raw)
+            cfg = cfg.replace(**changes)
+    except ConfigError as exc:
+        fail(str(exc))
+    params = load_params(anatomy, set_)
+    if not resume and out.exists() and (not out.is_dir() or any(out.iterdir())):
+        fail(f"--out {out}: already holds files; pass --resume to continue that run or choose a new folder")
+    transitions, demos_root = _demos_for(demos, params) if cfg.schedule.uses_demos else (None, None)
+    _build(params)
+    from .envs.cervical_passage import CervicalPassageEnv
+
+    env = CervicalPassageEnv(params)
+    eval_env = CervicalPassageEnv(params) if cfg.schedule.eval_every else None
+    s = cfg.schedule
+    with _training_bar() as bar:
+        pre = bar.add_task("pretraining on demos", total=s.pretrain_updates, stats="")
+        task = bar.add_task("episodes", total=s.episodes, stats="")
+
+        def on_episode(r: dict) -> None:
+            ev = f"  eval {100 * r['eval/success_rate']:.0f} %" if "eval/success_rate" in r else ""
+            bar.update(task, completed=r["episode"], stats=(
+                f"return {r['rollout/return']:7.1f}  success(20) {100 * r['rollout/success_rate_20']:3.0f} %  "
+                f"Fmax {r['rollout/max_force_N']:.2f} N  {r['rollout/outcome']}{ev}"))
+
+        try:
+            trainer = Trainer(cfg, out, env, demos=transitions, eval_env=eval_env, resume=resume,
+                              on_episode=on_episode, on_pretrain=lambda i, n: bar.update(pre, completed=i))
+        except TrainingError as exc:
+            bar.stop()
+            fail(str(exc))
+        bar.update(task, completed=trainer.episode)
+        if trainer.pretrained:
+            bar.update(pre, completed=s.pretrain_updates)
+        result = trainer.run()
+    from .agents import read_metrics
+    from .report.figures import reward_curve
+
+    reward_curve(read_metrics(out), out / "reward_curve.png", title=f"SAC ({cfg.preset} preset): episode reward")
+    console.print(f"{result.episodes} episodes, {result.env_steps} env steps, {result.updates} updates in "
+                  f"{result.elapsed_s / 60:.1f} min; success over the last {min(20, result.episodes)} episodes "
+                  f"{100 * result.success_rate_last:.0f} %")
+    if demos_root is not None:
+        console.print(f"demos: {demos_root}")
+    console.print(f"wrote {out}/policy.pt, metrics.jsonl, reward_curve.png, tensorboard/, checkpoint.pt")
+
+
+def _parse_value(raw: str):
+    import tomllib
+
+    try:
+        return tomllib.loads(f"v = {raw}")["v"]
+    except tomllib.TOMLDecodeError:
+        return raw.strip()
+
+
+def _load_policy_env(policy: Path, params: AnatomyParams | None):
+    from .agents import PolicyError, load_policy
+    from .envs.settings import env_from_settings
+
+    try:
+        pol = load_policy(policy)
+        settings = dict(pol.env_settings)
+        if params is not None:
+            settings["anatomy"] = params.to_dict()
+        env = env_from_settings(settings)
+        pol.check_env(env)
+    except (PolicyError, AnatomyError, TypeError, ValueError) as exc:
+        fail(str(exc))
+    return pol, env
+
+
+def _print_attempts(title: str, summary: dict) -> None:
+    names = {"max_force_N": "F_max (N)", "execution_time_s": "t_e (s)", "integral_force_Ns": "F_i (N·s)",
+             "force_fft": "F_FFT"}
+    table = Table("episodes", "success", *names.values(), title=title)
+    table.add_row(str(summary["n_trials"]), f"{100 * summary['success_rate']:.0f} %",
+                  *(f"{summary[k]['median']:.2f} ± {summary[k]['sd']:.2f}" for k in names))
+    console.print(table)
+
+
+@app.command()
+def play(
+    policy: Annotated[Path, typer.Option(help="A trained policy file (RUN_DIR/policy.pt).")],
+    episodes: Annotated[int, typer.Option(help="Episodes to run.")] = 10,
+    seed: Annotated[int, typer.Option(help="Evaluation seed (episode starts).")] = 0,
+    json_path: Annotated[Path | None, typer.Option("--json", help="Write the summary here.")] = None,
+    anatomy: AnatomyOpt = None,
+    set_: SetOpt = None,
+) -> None:
+    """Run a trained policy deterministically; print its success rate and the paper's four metrics."""
+    import torch
+
+    torch.set_num_threads(1)
+    if not 1 <= episodes <= 10_000:
+        fail(f"--episodes {episodes} must be in [1, 10000]")
+    params = load_params(anatomy, set_) if (anatomy is not None or set_) else None
+    pol, env = _load_policy_env(policy, params)
+    from .evaluation import evaluate_policy
+
+    with _progress() as bar:
+        task = bar.add_task("episodes", total=episodes)
+        ev = evaluate_policy(pol, env, episodes, seed=seed,
+                             progress=lambda i, o: bar.update(task, completed=i, description=o.outcome))
+    summary = ev.summary()
+    _print_attempts(f"Policy {policy}: median ± SD over {episodes} episodes", summary)
+    if json_path is not None:
+        from ._io import write_json
+
+        write_json(json_path, {"policy": str(policy), "seed": seed, **summary,
+                               "episodes": ev.episodes_table()})
+
+
 def _backend_class(backend: str):
     if backend == "fem":
         from .physics.fem_sim import FemTissueSim

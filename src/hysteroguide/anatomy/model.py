@@ -8,14 +8,12 @@ from __future__ import annotations
 
 import hashlib
 import json
-import os
 from dataclasses import dataclass
-from pathlib import Path
 
 import numpy as np
 from scipy.spatial import cKDTree
 
-from .._io import savez
+from .._io import cache_dir, savez
 from .geometry import MM, CanalGeometry
 from .meshing import build_meshes
 from .params import AnatomyParams
@@ -152,11 +150,6 @@ def _anchoring(geo: CanalGeometry, nodes: np.ndarray, outer_faces: np.ndarray) -
     return np.zeros(len(nodes), dtype=bool), support
 
 
-def _cache_dir() -> Path:
-    env = os.environ.get("HYSTEROGUIDE_CACHE")
-    return Path(env) if env else Path.home() / ".cache" / "hysteroguide"
-
-
 def _cache_key(params: AnatomyParams) -> str:
     blob = json.dumps({"v": _CACHE_VERSION, "p": params.geometry_dict()}, sort_keys=True).encode()
     return hashlib.sha256(blob).hexdigest()[:16]
@@ -166,7 +159,7 @@ def build_anatomy(params: AnatomyParams | None = None, *, use_cache: bool = True
     """Mesh the anatomy for ``params`` (default: the sourced defaults)."""
     params = params or AnatomyParams()
     geo = CanalGeometry.from_params(params)
-    path = _cache_dir() / f"anatomy-{_cache_key(params)}.npz"
+    path = cache_dir() / f"anatomy-{_cache_key(params)}.npz"
     arrays: dict[str, np.ndarray] | None = None
     if use_cache and path.exists():
         try:

@@ -44,6 +44,7 @@ import numpy as np
 
 from .. import __version__
 from .._io import json_default, write_json
+from ..envs.settings import env_settings
 from ..trajectory import Trajectory, TrajectoryError
 from .recorder import DEFAULT_INFO_KEYS, EpisodeRecorder, RecordedEpisode
 
@@ -181,24 +182,9 @@ class Demos(Sequence[DemoEpisode]):
 
     def make_env(self, **overrides: Any):
         """A :class:`CervicalPassageEnv` with the recorded anatomy, config, reward weights and backend."""
-        from ..anatomy import AnatomyParams
-        from ..envs.cervical_passage import CervicalPassageEnv
-        from ..envs.config import AnatomyRandomization, EnvConfig, RewardWeights
+        from ..envs.settings import env_from_settings
 
-        s = self.env_settings
-        kwargs: dict[str, Any] = {}
-        if "anatomy" in s:
-            kwargs["anatomy"] = AnatomyParams.from_dict(s["anatomy"])
-        if "env_config" in s:
-            kwargs["config"] = EnvConfig(**s["env_config"])
-        if "reward_weights" in s:
-            kwargs["reward_weights"] = RewardWeights(**s["reward_weights"])
-        if s.get("randomization"):
-            kwargs["randomization"] = AnatomyRandomization({k: tuple(v) for k, v in s["randomization"].items()})
-        if "backend" in s:
-            kwargs["backend"] = s["backend"]
-        kwargs.update(overrides)
-        return CervicalPassageEnv(**kwargs)
+        return env_from_settings(self.env_settings, **overrides)
 
 
 # --- the writer ---------------------------------------------------------------------------------------------
@@ -239,7 +225,7 @@ class DemoDataset:
                 if ds.observation_space != env.observation_space or ds.action_space != env.action_space:
                     raise DatasetError(f"{path / DATA_DIR / METADATA_FILE}: the dataset's spaces differ from env's")
                 return ds
-            settings = _env_settings(env)
+            settings = env_settings(env)
             config = settings.get("env_config", {})
             spec = _env_spec(env)
             metadata: dict[str, Any] = {
@@ -520,21 +506,6 @@ def _decode_infos(infos: dict[str, Any]) -> dict[str, Any]:
 
 
 # --- env description ----------------------------------------------------------------------------------------
-def _env_settings(env: gym.Env) -> dict[str, Any]:
-    u = env.unwrapped
-    out: dict[str, Any] = {"env_class": f"{type(u).__module__}.{type(u).__qualname__}"}
-    for key, attr in (("anatomy", "base_anatomy"), ("env_config", "config"), ("reward_weights", "weights"),
-                      ("randomization", "randomization")):
-        value = getattr(u, attr, None)
-        if value is None or not dataclasses.is_dataclass(value):
-            continue
-        d = dataclasses.asdict(value)
-        out[key] = d.get("ranges", {}) if key == "randomization" else d
-    if isinstance(getattr(u, "backend", None), str):
-        out["backend"] = u.backend
-    return json.loads(json.dumps(out, default=json_default))
-
-
 def _env_spec(env: gym.Env):
     """The env's own spec if it survives JSON, else the registered ``hysteroguide/CervicalPassage-v0`` spec.
 

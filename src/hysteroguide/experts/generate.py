@@ -2,14 +2,21 @@
 
 from __future__ import annotations
 
+import hashlib
+import json
+import os
+import shutil
+import tempfile
 from collections.abc import Callable
 from pathlib import Path
 from typing import Any
 
+from .. import __version__
+from .._io import cache_dir, write_json
 from ..anatomy import AnatomyParams
-from ..datasets import DEFAULT_DATASET_ID, DemoDataset, RecordedEpisode, load_demos
+from ..datasets import DEFAULT_DATASET_ID, DemoDataset, RecordedEpisode, dataset_dir, load_demos
 from ..envs.cervical_passage import CervicalPassageEnv
-from ..metrics import PAPER_METRICS, attempt_metrics, cohort_summary
+from ..metrics import attempt_metrics, paper_summary
 from .trials import expert_config, run_cohort
 
 PAPER_EXPERTS = {  # seed paper, Results: medians ± SD of 5 clinicians x 5 trials
@@ -30,17 +37,9 @@ def cohort_report(episodes: list[RecordedEpisode] | list) -> dict[str, Any]:
         all_metrics.append(m)
         by_expert.setdefault(str(ep.metadata.get("expert", "?")), []).append(m)
 
-    def block(ms: list) -> dict[str, Any]:
-        summary = cohort_summary(ms)
-        out: dict[str, Any] = {k: {"median": summary[k].median, "sd": summary[k].sd, "iqr": summary[k].iqr}
-                               for k in PAPER_METRICS}
-        out["success_rate"] = summary["success_rate"].mean
-        out["n_trials"] = len(ms)
-        return out
-
     return {
-        "cohort": block(all_metrics),
-        "per_expert": [{"expert": name, **block(ms)} for name, ms in by_expert.items()],
+        "cohort": paper_summary(all_metrics),
+        "per_expert": [{"expert": name, **paper_summary(ms)} for name, ms in by_expert.items()],
         "paper_experts": {k: {"median": v[0], "sd": v[1]} for k, v in PAPER_EXPERTS.items()},
     }
 
@@ -65,3 +64,37 @@ def generate_demos(out: str | Path, *, n_experts: int = 5, n_trials: int = 5, se
 def demos_report(root: str | Path) -> dict[str, Any]:
     demos = load_demos(root)
     return cohort_report(list(demos))
+
+
+def default_demos(anatomy: AnatomyParams | None = None, *, seed: int = 0, workers: int | None = None,
+                  progress: Callable[[RecordedEpisode], None] | None = None) -> Path:
+    """The full cohort (5 experts x 5 trials) for ``anatomy``, generated once into the cache and reused.
+
+    It is generated into a temporary folder and renamed into place, so an interrupted generation leaves nothing
+    half-made behind.
+    """
+    params = anatomy or AnatomyParams()
+    root = default_demos_root(params, seed)
+    if dataset_dir(root, DEFAULT_DATASET_ID).is_dir():
+        return root
+    root.parent.mkdir(parents=True, exist_ok=True)
+    tmp = Path(tempfile.mkdtemp(dir=root.parent, prefix=f".{root.name}."))
+    try:
+        report = generate_demos(tmp, seed=seed, anatomy=params, workers=workers, progress=progress)
+        write_json(tmp / "cohort.json", report)
+        try:
+            os.rename(tmp, root)
+        except OSError:  # another process finished first: use theirs
+            if not dataset_dir(root, DEFAULT_DATASET_ID).is_dir():
+                raise
+    finally:
+        if tmp.exists():
+            shutil.rmtree(tmp, ignore_errors=True)
+    return root
+
+
+def default_demos_root(anatomy: AnatomyParams, seed: int = 0) -> Path:
+    """The cache folder of :func:`default_demos` for this anatomy and cohort seed."""
+    key = hashlib.sha256(json.dumps({"anatomy": anatomy.to_dict(), "seed": seed, "v": __version__},
+                                    sort_keys=True).encode()).hexdigest()[:16]
+    return cache_dir() / "demos" / f"cohort-{key}"

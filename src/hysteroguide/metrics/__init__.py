@@ -11,7 +11,7 @@ from .attempt import (
     AttemptMetrics,
     attempt_metrics,
 )
-from .cohort import MetricSummary, cohort_summary, summarise
+from .cohort import MetricSummary, cohort_summary, paper_summary, summarise
 from .force import FFT_BAND_HZ, FFT_SAMPLE_RATE_HZ, ForceMetrics, force_magnitude, force_metrics
 from .motion import (
     IDLE_SPEED_THRESHOLD_M_S,
@@ -39,6 +39,7 @@ __all__ = [
     "force_metrics",
     "idle_time_s",
     "movement_smoothness",
+    "paper_summary",
     "path_length_mm",
     "sparc",
     "summarise",

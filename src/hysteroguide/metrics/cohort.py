@@ -67,3 +67,16 @@ def cohort_summary(items: Sequence[AttemptMetrics | Mapping[str, object]]) -> di
     summary = {name: summarise([_number(row[name]) for row in rows]) for name in METRIC_NAMES}
     summary["success_rate"] = summarise([1.0 if row["success"] else 0.0 for row in rows])
     return summary
+
+
+def paper_summary(items: Sequence[AttemptMetrics | Mapping[str, object]]) -> dict[str, object]:
+    """The paper's four metrics as {name: {median, sd, iqr, q25, q75, n}}, plus ``success_rate`` and ``n_trials``."""
+    from .attempt import PAPER_METRICS
+
+    summary = cohort_summary(items)
+    out: dict[str, object] = {k: {"median": summary[k].median, "sd": summary[k].sd, "iqr": summary[k].iqr,
+                                  "q25": summary[k].q25, "q75": summary[k].q75, "n": summary[k].n}
+                              for k in PAPER_METRICS}
+    out["success_rate"] = summary["success_rate"].mean
+    out["n_trials"] = len(items)
+    return out

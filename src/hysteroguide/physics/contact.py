@@ -21,8 +21,9 @@ from .types import ScopeParams
 
 CONTACT_MARGIN_M = 0.05e-3  # candidates: closer than this plus 2x what the scope swept in the last step
 PENETRATION_TOLERANCE_M = 2e-6  # a step leaving a vertex deeper than this is re-solved with a wider margin
-PGS_MAX_SWEEPS = 150
-PGS_TOLERANCE = 1e-5  # relative change of the multipliers (forces to ~1e-5 N; penetration stays < 0.1 µm)
+PGS_MAX_SWEEPS = 50
+PGS_TOLERANCE = 1e-4  # relative change of the multipliers: forces to ~1e-4 N (1e-5 with 150 sweeps gave
+# the same cohort medians to 4 digits and was 15 % slower)
 
 
 @dataclass

@@ -93,3 +93,38 @@ def _save(fig: plt.Figure, path: str | Path) -> Path:
         return write_with(path, lambda tmp: fig.savefig(tmp, format="png"))
     finally:
         plt.close(fig)
+
+
+def reward_curve(runs: dict[str, list[dict]] | list[dict], path: str | Path, title: str = "",
+                 window: int = 10) -> Path:
+    """The paper's reward figure: episode reward over training episodes (thin: each episode; thick: the mean of
+    the last ``window``), with the rolling success rate below. ``runs``: a run's metrics rows, or {label: rows}."""
+    runs = {"": runs} if isinstance(runs, list) else runs
+    fig, (ax0, ax1) = plt.subplots(2, 1, figsize=(8, 5.6), dpi=110, sharex=True,
+                                   gridspec_kw={"height_ratios": [2.2, 1]})
+    colors = ("#1f77b4", "#d62728", "#2ca02c", "#9467bd")
+    for k, (label, rows) in enumerate(runs.items()):
+        eps = [r for r in rows if "rollout/return" in r]
+        if not eps:
+            continue
+        x = np.array([r["episode"] for r in eps])
+        y = np.array([r["rollout/return"] for r in eps])
+        ok = np.array([r["rollout/success"] for r in eps])
+        kernel = np.ones(min(window, len(y)))
+        counts = np.convolve(np.ones(len(y)), kernel)[:len(y)]
+        mean = np.convolve(y, kernel)[:len(y)] / counts
+        rate = np.convolve(ok, kernel)[:len(y)] / counts
+        c = colors[k % len(colors)]
+        ax0.plot(x, y, color=c, lw=0.6, alpha=0.35)
+        ax0.plot(x, mean, color=c, lw=2.0, label=f"{label + ': ' if label else ''}mean of last {len(kernel)}")
+        ax1.plot(x, 100 * rate, color=c, lw=1.8, label=label or None)
+    ax0.set_ylabel("episode reward")
+    ax0.grid(alpha=0.3)
+    ax0.legend(fontsize=8, loc="lower right")
+    ax0.set_title(title or "Episode reward during training", fontsize=10)
+    ax1.set_ylabel(f"success, last {window} (%)")
+    ax1.set_xlabel("training episode")
+    ax1.set_ylim(-5, 105)
+    ax1.grid(alpha=0.3)
+    fig.tight_layout()
+    return _save(fig, path)

@@ -1,0 +1,29 @@
+"""Soft Actor-Critic agents, the paper's learning schedule and a faster modern one, checkpoints and policy files.
+
+>>> from hysteroguide.agents import Trainer, preset
+>>> Trainer(preset("fast"), "runs/fast", env, demos=load_demos(DIR).transitions()).run()
+"""
+
+from __future__ import annotations
+
+from .buffers import Batch, TransitionBuffer
+from .config import (
+    PRESETS,
+    ConfigError,
+    SACConfig,
+    ScheduleConfig,
+    TrainConfig,
+    config_from_toml,
+    config_to_toml,
+    preset,
+)
+from .policy import PolicyError, TrainedPolicy, load_policy, save_policy
+from .sac import SAC
+from .trainer import BatchSchedule, Trainer, TrainingError, TrainResult, episode_seed, load_checkpoint, read_metrics
+
+__all__ = [
+    "PRESETS", "SAC", "Batch", "BatchSchedule", "ConfigError", "PolicyError", "SACConfig", "ScheduleConfig",
+    "TrainConfig", "TrainResult", "TrainedPolicy", "Trainer", "TrainingError", "TransitionBuffer",
+    "config_from_toml", "config_to_toml", "episode_seed", "load_checkpoint", "load_policy", "preset",
+    "read_metrics", "save_policy",
+]

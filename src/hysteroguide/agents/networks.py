@@ -1,0 +1,116 @@
+"""The networks: a tanh-squashed Gaussian policy, a soft value network and an ensemble of soft Q networks.
+
+The Q ensemble keeps its members' weights stacked, shape (members, in, out), so a forward pass of all members
+is one batched matrix product per layer (``torch.baddbmm``) rather than one small ``Linear`` per member.
+"""
+
+from __future__ import annotations
+
+import math
+
+import torch
+from torch import nn
+from torch.nn import functional as F
+
+LOG_2 = math.log(2.0)
+
+
+def mlp(in_dim: int, hidden: tuple[int, ...], out_dim: int, *, layer_norm: bool = False) -> nn.Sequential:
+    layers: list[nn.Module] = []
+    d = in_dim
+    for h in hidden:
+        layers.append(nn.Linear(d, h))
+        if layer_norm:
+            layers.append(nn.LayerNorm(h))
+        layers.append(nn.ReLU())
+        d = h
+    layers.append(nn.Linear(d, out_dim))
+    return nn.Sequential(*layers)
+
+
+class EnsembleLinear(nn.Module):
+    """``members`` independent affine maps applied to a (members, batch, in) tensor in one ``baddbmm``."""
+
+    def __init__(self, members: int, in_dim: int, out_dim: int) -> None:
+        super().__init__()
+        self.weight = nn.Parameter(torch.empty(members, in_dim, out_dim))
+        self.bias = nn.Parameter(torch.empty(members, 1, out_dim))
+        bound = 1.0 / math.sqrt(in_dim)  # nn.Linear's default initialisation, per member
+        nn.init.uniform_(self.weight, -bound, bound)
+        nn.init.uniform_(self.bias, -bound, bound)
+
+    def forward(self, x: torch.Tensor) -> torch.Tensor:
+        return torch.baddbmm(self.bias, x, self.weight)
+
+
+class QEnsemble(nn.Module):
+    """``members`` soft Q networks Q_k(s, a); ``forward`` returns shape (members, batch)."""
+
+    def __init__(self, obs_dim: int, act_dim: int, hidden: tuple[int, ...], members: int, *,
+                 layer_norm: bool = False) -> None:
+        super().__init__()
+        self.members = members
+        dims = (obs_dim + act_dim, *hidden)
+        self.hidden = nn.ModuleList(EnsembleLinear(members, a, b) for a, b in zip(dims[:-1], dims[1:], strict=True))
+        self.norms = (nn.ModuleList(nn.LayerNorm(h, elementwise_affine=False) for h in hidden)
+                      if layer_norm else None)  # no affine: it would be shared by the members
+        self.out = EnsembleLinear(members, dims[-1], 1)
+
+    def forward(self, obs: torch.Tensor, act: torch.Tensor) -> torch.Tensor:
+        x = torch.cat([obs, act], dim=-1).unsqueeze(0).expand(self.members, -1, -1)
+        for i, layer in enumerate(self.hidden):
+            x = layer(x)
+            if self.norms is not None:
+                x = self.norms[i](x)
+            x = F.relu(x)
+        return self.out(x).squeeze(-1)
+
+
+class ValueNetwork(nn.Module):
+    """The soft state value V_psi(s) of SAC 2018 (Haarnoja et al., eq. 3)."""
+
+    def __init__(self, obs_dim: int, hidden: tuple[int, ...]) -> None:
+        super().__init__()
+        self.net = mlp(obs_dim, hidden, 1)
+
+    def forward(self, obs: torch.Tensor) -> torch.Tensor:
+        return self.net(obs).squeeze(-1)
+
+
+class TanhGaussianPolicy(nn.Module):
+    """pi_phi(a|s): a = tanh(mu + sigma * eps), eps ~ N(0, I), with the change-of-variables log-density."""
+
+    def __init__(self, obs_dim: int, act_dim: int, hidden: tuple[int, ...], log_std_min: float = -20.0,
+                 log_std_max: float = 2.0) -> None:
+        super().__init__()
+        self.trunk = mlp(obs_dim, hidden[:-1], hidden[-1]) if len(hidden) > 1 else nn.Linear(obs_dim, hidden[0])
+        self.head = nn.Linear(hidden[-1], 2 * act_dim)
+        self.act_dim = act_dim
+        self.log_std_min, self.log_std_max = log_std_min, log_std_max
+
+    def _dist(self, obs: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor]:
+        mu, log_std = self.head(F.relu(self.trunk(obs))).chunk(2, dim=-1)
+        return mu, log_std.clamp(self.log_std_min, self.log_std_max)
+
+    def sample(self, obs: torch.Tensor, generator: torch.Generator | None = None
+               ) -> tuple[torch.Tensor, torch.Tensor]:
+        """A reparameterised action and its log-probability (shape (batch,))."""
+        mu, log_std = self._dist(obs)
+        eps = torch.randn(mu.shape, generator=generator, dtype=mu.dtype)
+        u = mu + log_std.exp() * eps
+        # log N(u; mu, sigma) - sum log(1 - tanh(u)^2), the latter written stably as 2 (log 2 - u - softplus(-2u))
+        logp = (-0.5 * eps.pow(2) - log_std - 0.5 * math.log(2 * math.pi)).sum(-1)
+        logp = logp - (2.0 * (LOG_2 - u - F.softplus(-2.0 * u))).sum(-1)
+        return torch.tanh(u), logp
+
+    def deterministic(self, obs: torch.Tensor) -> torch.Tensor:
+        return torch.tanh(self._dist(obs)[0])
+
+    def log_prob(self, obs: torch.Tensor, action: torch.Tensor) -> torch.Tensor:
+        """log pi(action|obs) of a squashed action in (-1, 1) (clamped just inside for finite values)."""
+        mu, log_std = self._dist(obs)
+        a = action.clamp(-1 + 1e-6, 1 - 1e-6)
+        u = torch.atanh(a)
+        z = (u - mu) / log_std.exp()
+        logp = (-0.5 * z.pow(2) - log_std - 0.5 * math.log(2 * math.pi)).sum(-1)
+        return logp - (2.0 * (LOG_2 - u - F.softplus(-2.0 * u))).sum(-1)

@@ -1,0 +1,157 @@
+"""Soft Actor-Critic: the paper's variant (Haarnoja et al. 2018: V, Q, pi) and a modern one (twin Q, learned alpha).
+
+Both update functions follow one pattern: build every loss from the same batch and the same parameters, with
+the graphs kept apart (targets under ``no_grad``, the critic frozen while the policy's loss goes through it),
+so one ``backward`` of their sum gives each network exactly its own loss's gradient, and one Adam step (Adam is
+per parameter, so this equals one optimiser per network) applies them. Then the targets move by Polyak
+averaging, ``target <- (1 - tau) target + tau online``.
+
+All randomness (initial weights, policy noise, the critic subset) comes from generators seeded by ``seed``;
+the global torch RNG is not touched.
+"""
+
+from __future__ import annotations
+
+import copy
+from typing import Any
+
+import numpy as np
+import torch
+
+from .buffers import Batch
+from .config import SACConfig
+from .networks import QEnsemble, TanhGaussianPolicy, ValueNetwork
+
+
+class SAC:
+    """A SAC agent for ``obs_dim`` observations and ``act_dim`` actions in [-1, 1]."""
+
+    def __init__(self, obs_dim: int, act_dim: int, config: SACConfig, seed: int = 0) -> None:
+        self.config = config
+        self.obs_dim, self.act_dim = obs_dim, act_dim
+        c = config
+        with torch.random.fork_rng(devices=[]):
+            torch.manual_seed(seed)
+            self.policy = TanhGaussianPolicy(obs_dim, act_dim, c.hidden_sizes, c.log_std_min, c.log_std_max)
+            self.q = QEnsemble(obs_dim, act_dim, c.hidden_sizes, c.n_critics, layer_norm=c.layer_norm)
+            self.v = ValueNetwork(obs_dim, c.hidden_sizes) if c.variant == "paper" else None
+        # the paper's variant bootstraps from a target V; the modern one from target Qs
+        self.target = copy.deepcopy(self.v if self.v is not None else self.q)
+        self.target.requires_grad_(False)
+        self.log_alpha = torch.nn.Parameter(torch.tensor(float(np.log(c.alpha))), requires_grad=c.learn_alpha)
+        self.target_entropy = float(-act_dim if c.target_entropy is None else c.target_entropy)
+        params = [*self.policy.parameters(), *self.q.parameters()]
+        if self.v is not None:
+            params += list(self.v.parameters())
+        if c.learn_alpha:
+            params.append(self.log_alpha)
+        self.optimizer = torch.optim.Adam(params, lr=c.learning_rate, foreach=True)
+        self._online = list((self.v if self.v is not None else self.q).parameters())
+        self._target = list(self.target.parameters())
+        self.generator = torch.Generator().manual_seed(seed + 1)
+        self.n_updates = 0
+
+    @property
+    def alpha(self) -> float:
+        return float(self.log_alpha.detach().exp())
+
+    # --- acting -------------------------------------------------------------------------------------------
+    @torch.no_grad()
+    def act(self, obs: np.ndarray, deterministic: bool = False) -> np.ndarray:
+        o = torch.as_tensor(np.asarray(obs, dtype=np.float32)).unsqueeze(0)
+        a = self.policy.deterministic(o) if deterministic else self.policy.sample(o, self.generator)[0]
+        return a.squeeze(0).numpy().astype(np.float32)
+
+    # --- learning -----------------------------------------------------------------------------------------
+    def update(self, batch: Batch) -> dict[str, torch.Tensor]:
+        """One gradient step of every network on ``batch``; returns the (detached) losses."""
+        losses = self.update_paper(batch) if self.config.variant == "paper" else self.update_modern(batch)
+        self.n_updates += 1
+        return losses
+
+    def update_paper(self, b: Batch) -> dict[str, torch.Tensor]:
+        """The paper's equations 3-6 (SAC, Haarnoja et al. 2018).
+
+        J_V  = E_s [ 1/2 (V(s) - E_a~pi [Q(s,a) - alpha log pi(a|s)])^2 ]
+        J_Q  = E_(s,a) [ 1/2 (Q(s,a) - (r + gamma (1 - d) V_target(s')))^2 ]
+        J_pi = E_s,eps [ alpha log pi(f(eps; s)|s) - Q(s, f(eps; s)) ]
+        """
+        c, alpha = self.config, self.log_alpha.exp()
+        a_new, logp = self.policy.sample(b.obs, self.generator)
+        self.q.requires_grad_(False)
+        q_new = self.q(b.obs, a_new).min(0).values  # a gradient path to pi only
+        self.q.requires_grad_(True)
+        v_loss = 0.5 * (self.v(b.obs) - (q_new - alpha.detach() * logp).detach()).pow(2).mean()
+        with torch.no_grad():
+            q_hat = b.rew + c.gamma * (1.0 - b.done) * self.target(b.next_obs)
+        q_loss = 0.5 * (self.q(b.obs, b.act) - q_hat).pow(2).mean(1).sum()
+        pi_loss = (alpha.detach() * logp - q_new).mean()
+        alpha_loss = self._alpha_loss(logp)
+        self._step(v_loss + q_loss + pi_loss + alpha_loss)
+        return {"value_loss": v_loss.detach(), "critic_loss": q_loss.detach(), "actor_loss": pi_loss.detach(),
+                "alpha_loss": alpha_loss.detach(), "entropy": -logp.detach().mean(), "q": q_new.detach().mean()}
+
+    def update_modern(self, b: Batch) -> dict[str, torch.Tensor]:
+        """Twin-Q (or ensemble) SAC with a learned temperature (Haarnoja et al. 2018b; RLPD, Ball et al. 2023).
+
+        y    = r + gamma (1 - d) (min_{k in K} Q_target_k(s', a') - alpha log pi(a'|s')),  a' ~ pi(.|s'),
+               K a random subset of ``critic_subset`` members
+        J_Q  = sum_k E [ 1/2 (Q_k(s,a) - y)^2 ]
+        J_pi = E [ alpha log pi(a|s) - Qbar(s,a) ],  Qbar = min over members (<= 2) or their mean (ensembles)
+        J_alpha = E [ -log alpha (log pi(a|s) + target_entropy) ]
+        """
+        c, alpha = self.config, self.log_alpha.exp()
+        with torch.no_grad():
+            a_next, logp_next = self.policy.sample(b.next_obs, self.generator)
+            q_next = self.target(b.next_obs, a_next)
+            if c.critic_subset < c.n_critics:
+                q_next = q_next[torch.randperm(c.n_critics, generator=self.generator)[:c.critic_subset]]
+            y = b.rew + c.gamma * (1.0 - b.done) * (q_next.min(0).values - alpha * logp_next)
+        q_loss = 0.5 * (self.q(b.obs, b.act) - y).pow(2).mean(1).sum()
+        a_new, logp = self.policy.sample(b.obs, self.generator)
+        self.q.requires_grad_(False)
+        q_all = self.q(b.obs, a_new)
+        self.q.requires_grad_(True)
+        q_new = q_all.min(0).values if c.n_critics <= 2 else q_all.mean(0)
+        pi_loss = (alpha.detach() * logp - q_new).mean()
+        alpha_loss = self._alpha_loss(logp)
+        self._step(q_loss + pi_loss + alpha_loss)
+        return {"critic_loss": q_loss.detach(), "actor_loss": pi_loss.detach(), "alpha_loss": alpha_loss.detach(),
+                "entropy": -logp.detach().mean(), "q": q_new.detach().mean()}
+
+    def _alpha_loss(self, logp: torch.Tensor) -> torch.Tensor:
+        if not self.config.learn_alpha:
+            return torch.zeros(())
+        return -(self.log_alpha * (logp.detach() + self.target_entropy)).mean()
+
+    def _step(self, loss: torch.Tensor) -> None:
+        self.optimizer.zero_grad(set_to_none=True)
+        loss.backward()
+        self.optimizer.step()
+        with torch.no_grad():
+            torch._foreach_lerp_(self._target, self._online, self.config.tau)
+
+    # --- persistence --------------------------------------------------------------------------------------
+    def state_dict(self) -> dict[str, Any]:
+        return {"policy": self.policy.state_dict(), "q": self.q.state_dict(),
+                "v": self.v.state_dict() if self.v is not None else None, "target": self.target.state_dict(),
+                "log_alpha": self.log_alpha.detach().clone(), "optimizer": self.optimizer.state_dict(),
+                "generator": self.generator.get_state(), "n_updates": self.n_updates}
+
+    def load_state_dict(self, state: dict[str, Any]) -> None:
+        self.policy.load_state_dict(state["policy"])
+        self.q.load_state_dict(state["q"])
+        if self.v is not None:
+            self.v.load_state_dict(state["v"])
+        self.target.load_state_dict(state["target"])
+        with torch.no_grad():
+            self.log_alpha.copy_(state["log_alpha"])
+        self.optimizer.load_state_dict(state["optimizer"])
+        self.generator.set_state(state["generator"])
+        self.n_updates = int(state["n_updates"])
+
+    def parameters_vector(self) -> torch.Tensor:
+        """Every learned parameter flattened (for comparing two agents)."""
+        nets = [self.policy, self.q, self.target] + ([self.v] if self.v is not None else [])
+        return torch.cat([p.detach().reshape(-1) for n in nets for p in n.parameters()]
+                         + [self.log_alpha.detach().reshape(1)])

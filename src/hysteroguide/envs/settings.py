@@ -1,0 +1,52 @@
+"""An environment's settings as plain JSON data, and the environment rebuilt from them.
+
+Datasets and trained policies store these settings so that what they were made on can be rebuilt and checked.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import json
+from typing import Any
+
+import gymnasium as gym
+
+from .._io import json_default
+
+
+def env_settings(env: gym.Env) -> dict[str, Any]:
+    """Anatomy, config, reward weights, randomisation and backend of a (wrapped) cervical-passage env."""
+    u = env.unwrapped
+    out: dict[str, Any] = {"env_class": f"{type(u).__module__}.{type(u).__qualname__}"}
+    for key, attr in (("anatomy", "base_anatomy"), ("env_config", "config"), ("reward_weights", "weights"),
+                      ("randomization", "randomization")):
+        value = getattr(u, attr, None)
+        if value is None or not dataclasses.is_dataclass(value):
+            continue
+        d = dataclasses.asdict(value)
+        out[key] = d.get("ranges", {}) if key == "randomization" else d
+    if isinstance(getattr(u, "backend", None), str):
+        out["backend"] = u.backend
+    return json.loads(json.dumps(out, default=json_default))
+
+
+def env_from_settings(settings: dict[str, Any], **overrides: Any):
+    """A :class:`CervicalPassageEnv` with the stored anatomy, config, reward weights, randomisation, backend."""
+    from ..anatomy import AnatomyParams
+    from .cervical_passage import CervicalPassageEnv
+    from .config import AnatomyRandomization, EnvConfig, RewardWeights
+
+    s = settings
+    kwargs: dict[str, Any] = {}
+    if "anatomy" in s:
+        kwargs["anatomy"] = AnatomyParams.from_dict(s["anatomy"])
+    if "env_config" in s:
+        kwargs["config"] = EnvConfig(**s["env_config"])
+    if "reward_weights" in s:
+        kwargs["reward_weights"] = RewardWeights(**s["reward_weights"])
+    if s.get("randomization"):
+        kwargs["randomization"] = AnatomyRandomization({k: tuple(v) for k, v in s["randomization"].items()})
+    if "backend" in s:
+        kwargs["backend"] = s["backend"]
+    kwargs.update(overrides)
+    return CervicalPassageEnv(**kwargs)

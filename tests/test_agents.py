@@ -1,0 +1,226 @@
+"""SAC update functions, targets, determinism, the paper's 4:1 schedule, checkpoints and exact resume."""
+
+from __future__ import annotations
+
+import copy
+
+import numpy as np
+import pytest
+import torch
+
+from hysteroguide.agents import (
+    PRESETS,
+    SAC,
+    BatchSchedule,
+    ConfigError,
+    SACConfig,
+    ScheduleConfig,
+    TrainConfig,
+    Trainer,
+    TrainingError,
+    TransitionBuffer,
+    config_from_toml,
+    config_to_toml,
+    load_checkpoint,
+    load_policy,
+    read_metrics,
+)
+from hysteroguide.envs.cervical_passage import CervicalPassageEnv
+from hysteroguide.envs.config import EnvConfig
+
+torch.set_num_threads(1)
+OBS, ACT = 12, 5
+MODERN = SACConfig(variant="modern", batch_size=64)
+PAPER = PRESETS["paper"].sac
+VARIANTS = {"paper": PAPER, "modern": MODERN, "rlpd": SACConfig(variant="modern", n_critics=10, critic_subset=2,
+                                                                  layer_norm=True)}
+
+
+def random_buffer(n=512, seed=0) -> TransitionBuffer:
+    rng = np.random.default_rng(seed)
+    return TransitionBuffer.from_arrays(rng.normal(size=(n, OBS)).astype(np.float32),
+                                        rng.uniform(-1, 1, (n, ACT)).astype(np.float32), rng.normal(size=n),
+                                        rng.normal(size=(n, OBS)).astype(np.float32), rng.uniform(size=n) < 0.1)
+
+
+@pytest.mark.parametrize("name", VARIANTS)
+def test_updates_lower_the_losses_on_a_fixed_batch(name):
+    agent = SAC(OBS, ACT, VARIANTS[name], seed=0)
+    batch = random_buffer().sample(128, torch.Generator().manual_seed(0))
+    start_policy = copy.deepcopy(agent.policy)
+    history = [agent.update(batch) for _ in range(300)]
+    first = {k: float(np.mean([float(h[k]) for h in history[:10]])) for k in history[0]}
+    last = {k: float(np.mean([float(h[k]) for h in history[-10:]])) for k in history[0]}
+    assert last["critic_loss"] < 0.5 * first["critic_loss"]
+    if name == "paper":
+        assert last["value_loss"] < 0.5 * first["value_loss"]
+    # the policy improved: under the final critic, its actor loss is below the initial policy's (same noise)
+    agent.q.requires_grad_(False)
+
+    @torch.no_grad()
+    def actor_loss(policy) -> float:
+        a, logp = policy.sample(batch.obs, torch.Generator().manual_seed(5))
+        q = agent.q(batch.obs, a)
+        q = q.min(0).values if agent.config.n_critics <= 2 else q.mean(0)
+        return float((agent.alpha * logp - q).mean())
+
+    assert actor_loss(agent.policy) < actor_loss(start_policy) - 0.05
+
+
+@pytest.mark.parametrize("name", ["paper", "modern"])
+def test_polyak_targets_move_by_tau(name):
+    agent = SAC(OBS, ACT, VARIANTS[name], seed=3)
+    batch = random_buffer().sample(64, torch.Generator().manual_seed(1))
+    for _ in range(3):
+        agent.update(batch)
+    before = [p.detach().clone() for p in agent._target]
+    agent.update(batch)
+    tau = agent.config.tau
+    for old, tgt, online in zip(before, agent._target, agent._online, strict=True):
+        torch.testing.assert_close(tgt, (1 - tau) * old + tau * online.detach(), rtol=1e-6, atol=1e-7)
+        assert not torch.equal(tgt, old)
+
+
+def test_the_temperature_is_learned_only_when_asked():
+    batch = random_buffer().sample(64, torch.Generator().manual_seed(1))
+    fixed = SAC(OBS, ACT, PAPER, seed=0)
+    learned = SAC(OBS, ACT, MODERN, seed=0)
+    for _ in range(20):
+        fixed.update(batch)
+        learned.update(batch)
+    assert fixed.alpha == pytest.approx(0.2)
+    assert learned.alpha != pytest.approx(0.2)
+
+
+@pytest.mark.parametrize("name", ["paper", "modern"])
+def test_same_seed_gives_identical_first_200_updates(name):
+    buf = random_buffer()
+    agents = [SAC(OBS, ACT, VARIANTS[name], seed=7) for _ in range(2)]
+    gens = [torch.Generator().manual_seed(9) for _ in range(2)]
+    for _ in range(200):
+        losses = [a.update(buf.sample(64, g)) for a, g in zip(agents, gens, strict=True)]
+        assert all(torch.equal(losses[0][k], losses[1][k]) for k in losses[0])
+    assert torch.equal(agents[0].parameters_vector(), agents[1].parameters_vector())
+    other = SAC(OBS, ACT, VARIANTS[name], seed=8)
+    assert not torch.equal(agents[0].parameters_vector(), other.parameters_vector())
+
+
+def test_agent_state_round_trip(tmp_path):
+    buf = random_buffer()
+    a = SAC(OBS, ACT, MODERN, seed=1)
+    g = torch.Generator().manual_seed(0)
+    for _ in range(20):
+        a.update(buf.sample(64, g))
+    torch.save(a.state_dict(), tmp_path / "agent.pt")
+    b = SAC(OBS, ACT, MODERN, seed=99)
+    b.load_state_dict(torch.load(tmp_path / "agent.pt", weights_only=True))
+    assert torch.equal(a.parameters_vector(), b.parameters_vector())
+    g1, g2 = torch.Generator().manual_seed(4), torch.Generator().manual_seed(4)
+    for _ in range(5):  # optimiser moments and the noise generator came along too
+        a.update(buf.sample(64, g1))
+        b.update(buf.sample(64, g2))
+    assert torch.equal(a.parameters_vector(), b.parameters_vector())
+    obs = np.zeros(OBS, np.float32)
+    assert np.array_equal(a.act(obs), b.act(obs))
+
+
+def test_paper_pattern_is_four_replay_then_one_expert():
+    s = BatchSchedule(0.0, 4, has_demos=True)
+    assert [s.next_source() for _ in range(15)] == (["replay"] * 4 + ["expert"]) * 3
+    assert BatchSchedule(0.5, 4, has_demos=True).next_source() == "mixed"
+    assert BatchSchedule(0.0, 4, has_demos=False).next_source() == "replay"
+
+
+def test_mixed_batches_are_half_demo_half_online():
+    demos, online = random_buffer(seed=1), random_buffer(seed=2)
+    demos.rew[:] = 1.0
+    online.rew[:] = -1.0
+    trainer = object.__new__(Trainer)  # only the batch logic: no env, no files
+    trainer.schedule, trainer.demos, trainer.replay = BatchSchedule(0.5, 0, True), demos, online
+    trainer.sampler, trainer.counts = torch.Generator().manual_seed(0), {"replay": 0, "expert": 0, "mixed": 0}
+    b = trainer._batch(256)
+    assert len(b) == 256 and float((b.rew > 0).sum()) == 128
+
+
+def test_configs_validate_and_round_trip_through_toml(tmp_path):
+    for cfg in PRESETS.values():
+        (tmp_path / "c.toml").write_text(config_to_toml(cfg))
+        assert config_from_toml(tmp_path / "c.toml") == cfg
+    with pytest.raises(ConfigError, match="variant"):
+        SACConfig(variant="v2")
+    with pytest.raises(ConfigError, match="critic_subset"):
+        SACConfig(n_critics=2, critic_subset=3)
+    with pytest.raises(ConfigError, match="demo_fraction"):
+        ScheduleConfig(demo_fraction=1.5)
+    with pytest.raises(ConfigError, match="unknown setting"):
+        PRESETS["fast"].replace(**{"episodes": 3})
+    (tmp_path / "bad.toml").write_text("[sac]\nlayers = 3\n")
+    with pytest.raises(ConfigError, match="bad.toml.*layers"):
+        config_from_toml(tmp_path / "bad.toml")
+
+
+# --- training runs on the small anatomy with 2 s episodes ------------------------------------------------------
+def tiny(preset: str, episodes: int, **schedule) -> TrainConfig:
+    base = PRESETS[preset]
+    sched = {"schedule.episodes": episodes, "schedule.pretrain_updates": 20, "schedule.learning_starts": 32,
+             "schedule.checkpoint_every": 2, "schedule.buffer_size": 5000, "sac.batch_size": 32,
+             **{f"schedule.{k}": v for k, v in schedule.items()}}
+    return base.replace(**sched)
+
+
+@pytest.fixture(scope="module")
+def short_env(small_params):
+    return CervicalPassageEnv(small_params, config=EnvConfig(max_episode_time_s=2.0))
+
+
+def test_paper_schedule_counts_after_pretraining(short_env, small_demos, tmp_path):
+    _, demos = small_demos
+    cfg = tiny("paper", 2)
+    result = Trainer(cfg, tmp_path / "run", short_env, demos=demos.transitions(), tensorboard=False).run()
+    rows = read_metrics(tmp_path / "run")
+    assert rows[0]["phase"] == "pretrain" and rows[0]["train/updates"] == 20
+    last = rows[-1]
+    online = last["train/replay_updates"] + last["train/expert_updates"]
+    # one update per 5 env steps once learning_starts transitions exist; 4 replay : 1 expert
+    steps = last["env_steps"]
+    assert online == sum(1 for t in range(cfg.schedule.learning_starts, steps + 1) if t % 5 == 0)
+    assert last["train/replay_updates"] == online - online // 5 and last["train/expert_updates"] == online // 5
+    assert result.updates == 20 + online
+
+
+def test_train_two_then_resume_two_equals_train_four(short_env, small_demos, tmp_path):
+    _, demos = small_demos
+    tr = demos.transitions()
+    Trainer(tiny("fast", 4), tmp_path / "once", short_env, demos=tr, tensorboard=False).run()
+    Trainer(tiny("fast", 2), tmp_path / "twice", short_env, demos=tr, tensorboard=False).run()
+    Trainer(tiny("fast", 4), tmp_path / "twice", short_env, demos=tr, resume=True, tensorboard=True).run()
+    a = load_checkpoint(tmp_path / "once" / "checkpoint.pt")
+    b = load_checkpoint(tmp_path / "twice" / "checkpoint.pt")
+    assert a["episode"] == b["episode"] == 4 and a["env_steps"] == b["env_steps"]
+    for key in ("policy", "q", "target"):
+        for name, value in a["agent"][key].items():
+            assert torch.equal(value, b["agent"][key][name]), f"{key}.{name}"
+    assert torch.equal(a["replay"]["obs"], b["replay"]["obs"])
+    rows_a, rows_b = read_metrics(tmp_path / "once"), read_metrics(tmp_path / "twice")
+    assert [r["episode"] for r in rows_b] == [0, 1, 2, 3, 4]
+    assert [r["rollout/return"] for r in rows_a[1:]] == [r["rollout/return"] for r in rows_b[1:]]
+    pol = load_policy(tmp_path / "twice" / "policy.pt")
+    pol.check_env(short_env)
+    obs, _ = short_env.reset(seed=0)
+    assert np.all(np.abs(pol(obs)) <= 1.0)
+
+
+def test_resume_refuses_another_configuration_and_a_damaged_checkpoint(short_env, small_demos, tmp_path):
+    _, demos = small_demos
+    tr = demos.transitions()
+    Trainer(tiny("fast", 2), tmp_path / "run", short_env, demos=tr, tensorboard=False).run()
+    with pytest.raises(TrainingError, match="another configuration"):
+        Trainer(tiny("paper", 4), tmp_path / "run", short_env, demos=tr, resume=True, tensorboard=False)
+    with pytest.raises(TrainingError, match="not empty"):
+        Trainer(tiny("fast", 4), tmp_path / "run", short_env, demos=tr, tensorboard=False)
+    ck = tmp_path / "run" / "checkpoint.pt"
+    ck.write_bytes(ck.read_bytes()[:1000])
+    with pytest.raises(TrainingError, match="checkpoint.pt: not a readable checkpoint"):
+        Trainer(tiny("fast", 4), tmp_path / "run", short_env, demos=tr, resume=True, tensorboard=False)
+    with pytest.raises(TrainingError, match="demonstrations"):
+        Trainer(tiny("fast", 2), tmp_path / "new", short_env, demos=None, tensorboard=False)
