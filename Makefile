@@ -22,16 +22,18 @@ setup: $(STAMP)
 test: $(STAMP)
 	$(BIN)/python -m pytest -q
 
+# The main job on the bundled default anatomy: expert cohort, fast SAC training, evaluation, report (~10 min).
 demo: $(STAMP)
-	$(BIN)/hysteroguide simulate --out $(OUT) --json $(OUT)/summary.json
-	@echo "Demo written to $(OUT)/ (force.png, record.npz, summary.json)"
+	@out=$(OUT); if [ -e $$out ]; then out=$(OUT)-$$(date +%Y%m%d-%H%M%S); fi; \
+	$(BIN)/hysteroguide reproduce --preset quick --out $$out && echo "Report: $$out/report.html"
 
 bench: $(STAMP)
 	$(BIN)/python benchmarks/physics.py --json benchmarks/physics-results.json
 	$(BIN)/python benchmarks/env.py --json benchmarks/env-results.json
+	$(BIN)/python benchmarks/sac_update.py --json benchmarks/sac-update-results.json
 
 lint: $(STAMP)
 	$(BIN)/ruff check src tests benchmarks
 
 clean:
-	rm -rf $(VENV) $(OUT) .pytest_cache
+	rm -rf $(VENV) $(OUT) $(OUT)-* .pytest_cache

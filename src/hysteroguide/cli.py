@@ -457,6 +457,107 @@ def play(
                                "episodes": ev.episodes_table()})
 
 
+@app.command()
+def evaluate(
+    policy: Annotated[Path, typer.Option(help="A trained policy file (RUN_DIR/policy.pt).")],
+    out: OutOpt,
+    episodes: Annotated[int, typer.Option(help="Evaluation episodes (the paper: 50).")] = 50,
+    seed: Annotated[int, typer.Option(help="Evaluation seed (episode starts).")] = 0,
+    experts: Annotated[Path | None, typer.Option(help="Expert dataset to compare with ('demos generate --out').")]
+    = None,
+    json_path: Annotated[Path | None, typer.Option("--json", help="Also write the summary here.")] = None,
+    anatomy: AnatomyOpt = None,
+    set_: SetOpt = None,
+) -> None:
+    """Run a policy deterministically, keep every Trajectory, write per-episode and summary metrics."""
+    import torch
+
+    torch.set_num_threads(1)
+    if not 1 <= episodes <= 10_000:
+        fail(f"--episodes {episodes} must be in [1, 10000]")
+    if out.exists() and (not out.is_dir() or any(out.iterdir())):
+        fail(f"--out {out}: already holds files; choose a new folder (nothing was changed)")
+    params = load_params(anatomy, set_) if (anatomy is not None or set_) else None
+    pol, env = _load_policy_env(policy, params)
+    expert_metrics = None
+    if experts is not None:
+        from .datasets import DatasetError, load_demos
+        from .metrics import attempt_metrics
+
+        try:
+            expert_metrics = [attempt_metrics(t) for t in load_demos(experts).trajectories()]
+        except DatasetError as exc:
+            fail(str(exc))
+    from .evaluation import compare_cohorts, evaluate_policy
+
+    with _progress() as bar:
+        task = bar.add_task("episodes", total=episodes)
+        ev = evaluate_policy(pol, env, episodes, seed=seed,
+                             progress=lambda i, o: bar.update(task, completed=i, description=o.outcome))
+    ev.save(out)
+    summary = {"policy": str(policy), "seed": seed, **ev.summary()}
+    _print_attempts(f"Policy {policy}: median ± SD over {episodes} episodes", summary)
+    if expert_metrics is not None:
+        summary["comparison"] = compare_cohorts(ev.metrics, expert_metrics)
+        c = summary["comparison"]
+        console.print(f"better than the expert cohort on {c['wins']} of 4 metrics: "
+                      + ", ".join(f"{k} → {v['better']} (p = {v['p_value']:.2g})" for k, v in c["comparison"].items()))
+    from ._io import write_json
+
+    write_json(out / "summary.json", summary)
+    if json_path is not None:
+        write_json(json_path, summary)
+    console.print(f"wrote {episodes} trajectories, episodes.json and summary.json to {out}/")
+
+
+@app.command()
+def reproduce(
+    out: OutOpt,
+    preset: Annotated[str, typer.Option(help="quick (fast agent, ~10 min), paper (the paper's 1000 episodes, "
+                                             "hours) or tiny (a smoke test).")] = "quick",
+    seed: Annotated[int, typer.Option(help="Training and evaluation seed.")] = 0,
+    anatomy: AnatomyOpt = None,
+    set_: SetOpt = None,
+) -> None:
+    """The whole study: expert cohort, training, evaluation, comparison, figures and report.html."""
+    from .reproduce import REPRODUCE_PRESETS, ReproduceError
+    from .reproduce import reproduce as run_pipeline
+
+    if preset not in REPRODUCE_PRESETS:
+        fail(f"--preset {preset!r}: allowed values are {', '.join(REPRODUCE_PRESETS)}")
+    if out.exists() and (not out.is_dir() or any(out.iterdir())):
+        fail(f"--out {out}: already holds files; choose a new folder (nothing was changed)")
+    params = load_params(anatomy, set_)
+    _build(params)
+    console.print(f"[bold]Reproducing the paper[/] ({preset}: {REPRODUCE_PRESETS[preset].description}) into {out}/")
+    with _training_bar() as bar:
+        def stage(name: str, total: int | None):
+            task = bar.add_task(name, total=total, stats="")
+            return lambda done, text="": bar.update(task, completed=done, stats=text)
+
+        try:
+            results = run_pipeline(out, preset, anatomy=params, seed=seed, stage=stage)
+        except ReproduceError as exc:
+            bar.stop()
+            fail(str(exc))
+    names = {"max_force_N": "F_max (N)", "execution_time_s": "t_e (s)", "integral_force_Ns": "F_i (N·s)",
+             "force_fft": "F_FFT"}
+    table = Table("metric", "agent", "experts", "p", "better", "paper agent", "paper experts",
+                  title="Agent vs expert cohort (median ± SD)")
+    for k, label in names.items():
+        a, e, c = results["agent"][k], results["experts"][k], results["comparison"][k]
+        pa, pe = results["paper"]["agent"][k], results["paper"]["experts"][k]
+        table.add_row(label, f"{a['median']:.2f} ± {a['sd']:.2f}", f"{e['median']:.2f} ± {e['sd']:.2f}",
+                      f"{c['p_value']:.2g}", c["better"], f"{pa['median']:.2f} ± {pa['sd']:.2f}",
+                      f"{pe['median']:.2f} ± {pe['sd']:.2f}")
+    table.add_row("success", f"{100 * results['agent']['success_rate']:.0f} %",
+                  f"{100 * results['experts']['success_rate']:.0f} %", "", "", "98 %", "100 %")
+    console.print(table)
+    console.print(f"agent better on {results['wins']} of 4 metrics (paper: 3 of 4); total "
+                  f"{results['timings']['total_s'] / 60:.1f} min")
+    console.print(f"[bold]Report:[/] {out / 'report.html'}  (results.json beside it)")
+
+
 def _backend_class(backend: str):
     if backend == "fem":
         from .physics.fem_sim import FemTissueSim

@@ -152,7 +152,9 @@ class Trainer:
                 self.elapsed_s = time.perf_counter() - t_start
                 row["time/elapsed_s"] = self.elapsed_s
                 if s.eval_every and self.eval_env is not None and self.episode % s.eval_every == 0:
+                    te = time.perf_counter()
                     row.update(self.evaluate(s.eval_episodes))
+                    row["time/eval_s"] = time.perf_counter() - te
                 if self.on_episode is not None:
                     self.on_episode(row)
                 self._log(row)

@@ -128,3 +128,58 @@ def reward_curve(runs: dict[str, list[dict]] | list[dict], path: str | Path, tit
     ax1.grid(alpha=0.3)
     fig.tight_layout()
     return _save(fig, path)
+
+
+METRIC_LABELS = {"max_force_N": "max force F_max (N)", "integral_force_Ns": "integral force F_i (N·s)",
+                 "force_fft": "force FFT 1–13 Hz, F_FFT", "execution_time_s": "execution time t_e (s)"}
+AGENT_COLOR, EXPERT_COLOR = "#1f77b4", "#ff7f0e"
+
+
+def metric_boxplots(agent: dict[str, list[float]], experts: dict[str, list[float]], path: str | Path,
+                    p_values: dict[str, float] | None = None) -> Path:
+    """The paper's results figure: one box plot per metric, agent beside experts, every attempt as a dot."""
+    names = list(METRIC_LABELS)
+    fig, axes = plt.subplots(1, 4, figsize=(13, 3.8), dpi=110)
+    rng = np.random.default_rng(0)  # jitter of the dots only
+    for ax, name in zip(axes, names, strict=True):
+        data = [np.asarray([v for v in agent[name] if np.isfinite(v)]),
+                np.asarray([v for v in experts[name] if np.isfinite(v)])]
+        bp = ax.boxplot(data, tick_labels=["agent", "experts"], widths=0.55, patch_artist=True, showfliers=False)
+        for patch, c in zip(bp["boxes"], (AGENT_COLOR, EXPERT_COLOR), strict=True):
+            patch.set_facecolor(c)
+            patch.set_alpha(0.35)
+        for med in bp["medians"]:
+            med.set_color("k")
+        for k, (vals, c) in enumerate(zip(data, (AGENT_COLOR, EXPERT_COLOR), strict=True)):
+            ax.scatter(k + 1 + rng.uniform(-0.12, 0.12, len(vals)), vals, s=9, color=c, alpha=0.8, zorder=3)
+        title = METRIC_LABELS[name]
+        if p_values and name in p_values and np.isfinite(p_values[name]):
+            title += f"\nMann-Whitney p = {p_values[name]:.2g}"
+        ax.set_title(title, fontsize=9)
+        ax.grid(axis="y", alpha=0.3)
+    fig.tight_layout()
+    return _save(fig, path)
+
+
+def force_profiles(agent: list[tuple[np.ndarray, np.ndarray]], experts: list[tuple[np.ndarray, np.ndarray]],
+                   path: str | Path, agent_labels: list[str] | None = None,
+                   expert_labels: list[str] | None = None) -> Path:
+    """The paper's force-profile figure: |F| over time of sampled agent (left) and expert (right) attempts.
+
+    Each entry is (time_s, force_n (n, 3)).
+    """
+    fig, axes = plt.subplots(1, 2, figsize=(12, 3.8), dpi=110, sharey=True)
+    for ax, group, labels, title, cmap in ((axes[0], agent, agent_labels, "agent", plt.cm.Blues),
+                                           (axes[1], experts, expert_labels, "experts", plt.cm.Oranges)):
+        for k, (t, f) in enumerate(group):
+            mag = np.linalg.norm(f, axis=1)
+            label = labels[k] if labels else None
+            ax.plot(t, mag, lw=1.0, color=cmap(0.45 + 0.5 * k / max(1, len(group) - 1)), label=label)
+        ax.set_title(f"{title}: force magnitude of {len(group)} randomly sampled attempts", fontsize=10)
+        ax.set_xlabel("time (s)")
+        ax.grid(alpha=0.3)
+        if labels:
+            ax.legend(fontsize=7, loc="upper right")
+    axes[0].set_ylabel("|F| on the scope (N)")
+    fig.tight_layout()
+    return _save(fig, path)

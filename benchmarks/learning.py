@@ -1,0 +1,96 @@
+"""Learning-speed benchmark: which combination of SAC options learns the cervical passage fastest.
+
+    python benchmarks/learning.py [--episodes 40] [--eval-every 5] [--eval-episodes 5] [--json FILE]
+        [--variants fast,no_layernorm,...] [--demos DIR]
+
+Each variant trains from the same expert cohort (the cached default, or --demos) on the default anatomy, seed 0,
+evaluating the deterministic policy every ``--eval-every`` episodes on ``--eval-episodes`` fixed starts. The table
+gives the first training episode after which the evaluation succeeded on every start, the wall time to get there
+(evaluation time excluded) and the final evaluation. One process, one torch thread.
+"""
+
+from __future__ import annotations
+
+import argparse
+import os
+import sys
+import tempfile
+import time
+from pathlib import Path
+
+for _var in ("OMP_NUM_THREADS", "OPENBLAS_NUM_THREADS", "MKL_NUM_THREADS", "NUMBA_NUM_THREADS"):
+    os.environ.setdefault(_var, "1")
+
+import torch  # noqa: E402
+
+from hysteroguide.agents import PRESETS, Trainer, read_metrics  # noqa: E402
+from hysteroguide.datasets import load_demos  # noqa: E402
+from hysteroguide.envs.cervical_passage import CervicalPassageEnv  # noqa: E402
+from hysteroguide.experts.generate import default_demos  # noqa: E402
+
+FAST = PRESETS["fast"]
+VARIANTS = {
+    "fast": {},
+    "no_layernorm": {"sac.layer_norm": False},
+    "utd_1": {"schedule.updates_per_round": 1},
+    "utd_4": {"schedule.updates_per_round": 4},
+    "ensemble_10": {"sac.n_critics": 10, "sac.critic_subset": 2},
+    "no_demo_mixing": {"schedule.demo_fraction": 0.0},
+    "no_pretraining": {"schedule.pretrain_updates": 0},
+    "paper_schedule_modern_sac": {"schedule.update_every": 5, "schedule.updates_per_round": 1,
+                                  "schedule.replay_per_expert": 4, "schedule.demo_fraction": 0.0},
+}
+
+
+def main() -> int:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--episodes", type=int, default=40)
+    ap.add_argument("--eval-every", type=int, default=5)
+    ap.add_argument("--eval-episodes", type=int, default=5)
+    ap.add_argument("--variants", default=",".join(VARIANTS))
+    ap.add_argument("--demos", type=Path)
+    ap.add_argument("--json", type=Path)
+    args = ap.parse_args()
+    names = [v for v in args.variants.split(",") if v]
+    unknown = [v for v in names if v not in VARIANTS]
+    if unknown or args.episodes < 1 or args.eval_every < 1 or args.eval_episodes < 1:
+        print(f"error: unknown variant(s) {unknown}; allowed: {', '.join(VARIANTS)}" if unknown
+              else "error: --episodes, --eval-every and --eval-episodes must be >= 1", file=sys.stderr)
+        return 2
+    torch.set_num_threads(1)
+    demos = load_demos(args.demos or default_demos()).transitions()
+    rows = []
+    for name in names:
+        cfg = FAST.replace(**{"schedule.episodes": args.episodes, "schedule.eval_every": args.eval_every,
+                              "schedule.eval_episodes": args.eval_episodes, **VARIANTS[name]})
+        with tempfile.TemporaryDirectory() as tmp:
+            t0 = time.perf_counter()
+            Trainer(cfg, Path(tmp) / "run", CervicalPassageEnv(), demos=demos, eval_env=CervicalPassageEnv(),
+                    tensorboard=False).run()
+            wall = time.perf_counter() - t0
+            metrics = read_metrics(Path(tmp) / "run")
+        evals = [r for r in metrics if "eval/success_rate" in r]
+        first = next((r for r in evals if r["eval/success_rate"] >= 1.0), None)
+        eval_time = sum(r.get("time/eval_s", 0.0) for r in metrics if first is None or r["episode"] <= first["episode"])
+        row = {"variant": name, "episodes": args.episodes,
+               "episodes_to_all_success": first["episode"] if first else None,
+               "wall_s_to_all_success": (first["time/elapsed_s"] - eval_time) if first else None,
+               "final_eval_success": evals[-1]["eval/success_rate"] if evals else None,
+               "final_eval_max_force_N": evals[-1]["eval/max_force_N"] if evals else None,
+               "final_eval_time_s": evals[-1]["eval/time_s"] if evals else None,
+               "train_successes": sum(r.get("rollout/success", 0) for r in metrics), "wall_s": wall}
+        rows.append(row)
+        print(f"{name:28s} to-100%: {row['episodes_to_all_success']!s:>5s} ep "
+              f"{(row['wall_s_to_all_success'] or float('nan')):7.0f} s | final eval "
+              f"{100 * (row['final_eval_success'] or 0):3.0f} %  Fmax {row['final_eval_max_force_N'] or 0:.2f} N  "
+              f"t {row['final_eval_time_s'] or 0:.2f} s | train successes {row['train_successes']:.0f}/"
+              f"{args.episodes} | {wall:.0f} s", flush=True)
+    if args.json:
+        from hysteroguide._io import write_json
+
+        write_json(args.json, {"eval_every": args.eval_every, "eval_episodes": args.eval_episodes, "rows": rows})
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
