@@ -131,7 +131,7 @@ def reward_curve(runs: dict[str, list[dict]] | list[dict], path: str | Path, tit
 
 
 METRIC_LABELS = {"max_force_N": "max force F_max (N)", "integral_force_Ns": "integral force F_i (N·s)",
-                 "force_fft": "force FFT 1–13 Hz, F_FFT", "execution_time_s": "execution time t_e (s)"}
+                 "force_fft": "force FFT 1–13 Hz, F_FFT", "execution_time_s": "execution time t_e (s), successes"}
 AGENT_COLOR, EXPERT_COLOR = "#1f77b4", "#ff7f0e"
 
 
@@ -152,6 +152,9 @@ def metric_boxplots(agent: dict[str, list[float]], experts: dict[str, list[float
             med.set_color("k")
         for k, (vals, c) in enumerate(zip(data, (AGENT_COLOR, EXPERT_COLOR), strict=True)):
             ax.scatter(k + 1 + rng.uniform(-0.12, 0.12, len(vals)), vals, s=9, color=c, alpha=0.8, zorder=3)
+            if len(vals) == 0:
+                ax.text(k + 1, 0.5, "no successful\nattempt", transform=ax.get_xaxis_transform(), ha="center",
+                        fontsize=8, color="0.4")
         title = METRIC_LABELS[name]
         if p_values and name in p_values and np.isfinite(p_values[name]):
             title += f"\nMann-Whitney p = {p_values[name]:.2g}"
