@@ -33,7 +33,7 @@ VARIANTS = {
     "fast": {},
     "no_layernorm": {"sac.layer_norm": False},
     "utd_1": {"schedule.updates_per_round": 1},
-    "utd_4": {"schedule.updates_per_round": 4},
+    "utd_2": {"schedule.updates_per_round": 2},
     "ensemble_10": {"sac.n_critics": 10, "sac.critic_subset": 2},
     "no_demo_mixing": {"schedule.demo_fraction": 0.0},
     "no_pretraining": {"schedule.pretrain_updates": 0},

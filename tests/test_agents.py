@@ -191,9 +191,10 @@ def test_paper_schedule_counts_after_pretraining(short_env, small_demos, tmp_pat
 def test_train_two_then_resume_two_equals_train_four(short_env, small_demos, tmp_path):
     _, demos = small_demos
     tr = demos.transitions()
-    Trainer(tiny("fast", 4), tmp_path / "once", short_env, demos=tr, tensorboard=False).run()
-    Trainer(tiny("fast", 2), tmp_path / "twice", short_env, demos=tr, tensorboard=False).run()
-    Trainer(tiny("fast", 4), tmp_path / "twice", short_env, demos=tr, resume=True, tensorboard=True).run()
+    ev = {"eval_every": 1, "eval_episodes": 1}
+    Trainer(tiny("fast", 4, **ev), tmp_path / "once", short_env, demos=tr, tensorboard=False).run()
+    Trainer(tiny("fast", 2, **ev), tmp_path / "twice", short_env, demos=tr, tensorboard=False).run()
+    Trainer(tiny("fast", 4, **ev), tmp_path / "twice", short_env, demos=tr, resume=True, tensorboard=True).run()
     a = load_checkpoint(tmp_path / "once" / "checkpoint.pt")
     b = load_checkpoint(tmp_path / "twice" / "checkpoint.pt")
     assert a["episode"] == b["episode"] == 4 and a["env_steps"] == b["env_steps"]
@@ -204,6 +205,9 @@ def test_train_two_then_resume_two_equals_train_four(short_env, small_demos, tmp
     rows_a, rows_b = read_metrics(tmp_path / "once"), read_metrics(tmp_path / "twice")
     assert [r["episode"] for r in rows_b] == [0, 1, 2, 3, 4]
     assert [r["rollout/return"] for r in rows_a[1:]] == [r["rollout/return"] for r in rows_b[1:]]
+    assert [r.get("eval/return_mean") for r in rows_a[1:]] == [r.get("eval/return_mean") for r in rows_b[1:]]
+    assert (load_policy(tmp_path / "once" / "policy.pt").info["episode"]
+            == load_policy(tmp_path / "twice" / "policy.pt").info["episode"])
     pol = load_policy(tmp_path / "twice" / "policy.pt")
     pol.check_env(short_env)
     obs, _ = short_env.reset(seed=0)
@@ -224,3 +228,23 @@ def test_resume_refuses_another_configuration_and_a_damaged_checkpoint(short_env
         Trainer(tiny("fast", 4), tmp_path / "run", short_env, demos=tr, resume=True, tensorboard=False)
     with pytest.raises(TrainingError, match="demonstrations"):
         Trainer(tiny("fast", 2), tmp_path / "new", short_env, demos=None, tensorboard=False)
+
+
+def test_policy_file_is_the_best_evaluated_one(short_env, small_demos, tmp_path):
+    _, demos = small_demos
+    cfg = tiny("fast", 4, eval_every=1, eval_episodes=1)
+    Trainer(cfg, tmp_path / "run", short_env, demos=demos.transitions(), tensorboard=False).run()
+    evals = [(r["eval/success_rate"], r["eval/return_mean"], r["episode"]) for r in read_metrics(tmp_path / "run")
+             if "eval/success_rate" in r]
+    assert [e[2] for e in evals] == [1, 2, 3, 4]
+    best = max(evals)[2]  # highest success, then return; the latest of equals
+    chosen = load_policy(tmp_path / "run" / "policy.pt")
+    assert chosen.info["episode"] == best and chosen.info["episodes_trained"] == 4
+    if best != 4:
+        assert load_policy(tmp_path / "run" / "last_policy.pt").info["episode"] == 4
+    # the chosen weights reproduce the evaluation score logged for that episode
+    from hysteroguide.agents.trainer import EVAL_SEED_BASE
+    from hysteroguide.envs.rollout import run_episode
+
+    out = run_episode(short_env, chosen, EVAL_SEED_BASE)
+    assert out.total_reward == pytest.approx(max(evals)[1])

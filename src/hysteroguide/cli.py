@@ -357,7 +357,6 @@ def train(
     from .envs.cervical_passage import CervicalPassageEnv
 
     env = CervicalPassageEnv(params)
-    eval_env = CervicalPassageEnv(params) if cfg.schedule.eval_every else None
     s = cfg.schedule
     with _training_bar() as bar:
         pre = bar.add_task("pretraining on demos", total=s.pretrain_updates, stats="")
@@ -370,7 +369,7 @@ def train(
                 f"Fmax {r['rollout/max_force_N']:.2f} N  {r['rollout/outcome']}{ev}"))
 
         try:
-            trainer = Trainer(cfg, out, env, demos=transitions, eval_env=eval_env, resume=resume,
+            trainer = Trainer(cfg, out, env, demos=transitions, resume=resume,
                               on_episode=on_episode, on_pretrain=lambda i, n: bar.update(pre, completed=i))
         except TrainingError as exc:
             bar.stop()

@@ -7,7 +7,7 @@ Two presets (``PRESETS``):
   in the pattern 4 replay-buffer updates : 1 expert update, 1000 episodes of at most 20 s.
 - ``fast`` -- the modern options that learned the task fastest in our measurements (see the README): twin-Q
   SAC with a learned temperature, LayerNorm critics, symmetric 50/50 demo/online batches (RLPD, Ball et al.
-  2023) and an update-to-data ratio of 2.
+  2023) and an update-to-data ratio of 4.
 
 Both are TOML round-trippable (:func:`config_to_toml`, :func:`config_from_toml`); every run writes its resolved
 config beside its results.
@@ -247,8 +247,9 @@ PRESETS: dict[str, TrainConfig] = {
         "paper"),
     "fast": TrainConfig(
         SACConfig(variant="modern", n_critics=2, critic_subset=2, layer_norm=True, learn_alpha=True),
-        ScheduleConfig(episodes=100, pretrain_updates=1000, update_every=1, updates_per_round=2,
-                       replay_per_expert=0, demo_fraction=0.5, learning_starts=256, checkpoint_every=10),
+        ScheduleConfig(episodes=100, pretrain_updates=1000, update_every=1, updates_per_round=4,
+                       replay_per_expert=0, demo_fraction=0.5, learning_starts=256, checkpoint_every=10,
+                       eval_every=10, eval_episodes=5),
         "fast"),
 }
 

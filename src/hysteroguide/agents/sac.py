@@ -45,7 +45,7 @@ class SAC:
             params += list(self.v.parameters())
         if c.learn_alpha:
             params.append(self.log_alpha)
-        self.optimizer = torch.optim.Adam(params, lr=c.learning_rate, foreach=True)
+        self.optimizer = torch.optim.Adam(params, lr=c.learning_rate, fused=True)  # one kernel for all tensors
         self._online = list((self.v if self.v is not None else self.q).parameters())
         self._target = list(self.target.parameters())
         self.generator = torch.Generator().manual_seed(seed + 1)

@@ -6,7 +6,10 @@ A run folder holds::
     metrics.jsonl      one JSON row per episode (namespaces rollout/, train/, eval/, time/) and one for pretraining
     tensorboard/       the same scalars as TensorBoard events (x axis: episode)
     checkpoint.pt      the latest checkpoint (networks, optimiser, replay buffer, every RNG state, counters)
-    policy.pt          the final actor (see :mod:`.policy`)
+    policy.pt          the actor to use (see :mod:`.policy`): with periodic evaluation (``eval_every``), the one
+                       that scored best on it -- success rate, then mean return; the latest of equals --
+                       otherwise the final one
+    last_policy.pt     the final actor (written when evaluation selected an earlier one)
 
 Every file is written atomically. A checkpoint is written every ``checkpoint_every`` episodes and at the end; a
 run killed at any moment resumes from the last one (losing at most one checkpoint interval), and because every
@@ -16,6 +19,7 @@ training N episodes, stopping and resuming to M gives exactly the parameters of 
 
 from __future__ import annotations
 
+import copy
 import json
 import math
 import time
@@ -40,8 +44,8 @@ from .sac import SAC
 
 CHECKPOINT_FORMAT = "hysteroguide-checkpoint"
 CHECKPOINT_VERSION = 1
-CONFIG_FILE, METRICS_FILE, CHECKPOINT_FILE, POLICY_FILE, TB_DIR = (
-    "config.toml", "metrics.jsonl", "checkpoint.pt", "policy.pt", "tensorboard")
+CONFIG_FILE, METRICS_FILE, CHECKPOINT_FILE, POLICY_FILE, LAST_POLICY_FILE, TB_DIR = (
+    "config.toml", "metrics.jsonl", "checkpoint.pt", "policy.pt", "last_policy.pt", "tensorboard")
 SUCCESS_WINDOW = 20  # episodes in the rolling success rate
 EVAL_SEED_BASE = 2**30  # evaluation episodes use seeds apart from any training episode's
 
@@ -96,7 +100,9 @@ class Trainer:
                  on_episode: Callable[[dict[str, Any]], None] | None = None,
                  on_pretrain: Callable[[int, int], None] | None = None, tensorboard: bool = True) -> None:
         self.run_dir = Path(run_dir)
-        self.env, self.eval_env = env, eval_env
+        self.env = env
+        self.eval_env = eval_env or env  # evaluating between episodes on the training env changes nothing: every
+        # training episode starts with a seeded reset
         self.on_episode, self.on_pretrain = on_episode, on_pretrain
         checkpoint = self._open_run_dir(resume)
         if checkpoint is not None:
@@ -127,6 +133,7 @@ class Trainer:
         self.pretrained = False
         self.elapsed_s = 0.0
         self.recent: deque[float] = deque(maxlen=SUCCESS_WINDOW)
+        self.best: dict[str, Any] | None = None  # {"score": [success, return], "episode", "policy"}
         if checkpoint is not None:
             self._restore(checkpoint)
         write_text(self.run_dir / CONFIG_FILE, config_to_toml(config))
@@ -151,16 +158,20 @@ class Trainer:
                 row = self._episode()
                 self.elapsed_s = time.perf_counter() - t_start
                 row["time/elapsed_s"] = self.elapsed_s
-                if s.eval_every and self.eval_env is not None and self.episode % s.eval_every == 0:
+                if s.eval_every and self.episode % s.eval_every == 0:
                     te = time.perf_counter()
                     row.update(self.evaluate(s.eval_episodes))
                     row["time/eval_s"] = time.perf_counter() - te
+                    self._keep_if_best(row)
                 if self.on_episode is not None:
                     self.on_episode(row)
                 self._log(row)
                 if self.episode % s.checkpoint_every == 0 or self.episode == s.episodes:
                     self._checkpoint()
             policy_path = self.save_policy(self.run_dir / POLICY_FILE)
+            if self.best is not None and self.best["episode"] != self.episode:
+                self.save_policy(self.run_dir / LAST_POLICY_FILE)
+                self.save_policy(policy_path, self.best["policy"], self.best["episode"])
         finally:
             if self.writer is not None:
                 self.writer.close()
@@ -254,14 +265,28 @@ class Trainer:
                 "eval/max_force_N": float(np.median([o.max_force_n for o in outs])),
                 "eval/time_s": float(np.median([o.trajectory.time_s[-1] for o in outs]))}
 
-    def save_policy(self, path: str | Path) -> Path:
+    def _keep_if_best(self, row: dict[str, Any]) -> None:
+        score = [row["eval/success_rate"], row["eval/return_mean"]]
+        if self.best is None or score >= self.best["score"]:
+            self.best = {"score": score, "episode": self.episode,
+                         "policy": {k: v.detach().clone() for k, v in self.agent.policy.state_dict().items()}}
+        row["eval/best_episode"] = self.best["episode"]
+
+    def save_policy(self, path: str | Path, weights: dict[str, torch.Tensor] | None = None,
+                    episode: int | None = None) -> Path:
+        """The current actor (or ``weights`` from ``episode``) as a policy file."""
         c = self.config.sac
-        return save_policy(path, self.agent.policy, obs_dim=self.agent.obs_dim, act_dim=self.agent.act_dim,
+        net = self.agent.policy
+        if weights is not None:
+            net = copy.deepcopy(net)
+            net.load_state_dict(weights)
+        return save_policy(path, net, obs_dim=self.agent.obs_dim, act_dim=self.agent.act_dim,
                            hidden_sizes=c.hidden_sizes, log_std_bounds=(c.log_std_min, c.log_std_max),
                            env_settings=env_settings(self.env),
-                           info={"preset": self.config.preset, "episodes": self.episode, "seed":
-                                 self.config.schedule.seed, "env_steps": self.env_steps,
-                                 "updates": self.agent.n_updates})
+                           info={"preset": self.config.preset, "episode": self.episode if episode is None else
+                                 episode, "episodes_trained": self.episode, "seed": self.config.schedule.seed,
+                                 "env_steps": self.env_steps, "updates": self.agent.n_updates,
+                                 "selected_by_evaluation": weights is not None})
 
     # --- files --------------------------------------------------------------------------------------------
     def _open_run_dir(self, resume: bool) -> dict[str, Any] | None:
@@ -284,7 +309,7 @@ class Trainer:
                  "episode": self.episode, "env_steps": self.env_steps, "counts": dict(self.counts),
                  "schedule_position": self.schedule.position, "pretrained": self.pretrained,
                  "elapsed_s": self.elapsed_s, "recent": list(self.recent), "agent": self.agent.state_dict(),
-                 "replay": self.replay.state_dict(), "sampler": self.sampler.get_state()}
+                 "replay": self.replay.state_dict(), "sampler": self.sampler.get_state(), "best": self.best}
         write_with(self.run_dir / CHECKPOINT_FILE, lambda p: torch.save(state, p))
 
     def _restore(self, ck: dict[str, Any]) -> None:
@@ -299,6 +324,7 @@ class Trainer:
             self.pretrained = bool(ck["pretrained"])
             self.elapsed_s = float(ck["elapsed_s"])
             self.recent.extend(float(x) for x in ck["recent"])
+            self.best = ck.get("best")
         except (KeyError, RuntimeError, ValueError, TypeError) as exc:
             raise TrainingError(f"{path}: damaged checkpoint ({type(exc).__name__}: "
                                 f"{str(exc).splitlines()[0] if str(exc) else ''})") from None

@@ -71,7 +71,9 @@ class CervicalPassageEnv(gym.Env):
     ``r = reward_checkpoint + reward_force + reward_time + reward_distance`` (the paper's r = r_c - r_F - r_t -
     r_d) with weights from :class:`RewardWeights` (checkpoint=200, force=2.0, time=0.1, distance=0.4):
 
-    - ``reward_checkpoint`` = checkpoint × (number of checkpoints reached during this step);
+    - ``reward_checkpoint`` = checkpoint × (number of checkpoints reached during this step); a checkpoint is
+      reached when the tip passes it (within ``checkpoint_tolerance_mm``) inside the lumen; the last one, in
+      the cavity, only together with success (tip in the cavity, past it);
     - ``reward_force`` = -force × mean |F| over the step's physics steps (N);
     - ``reward_time`` = -time × dt_control (s), i.e. -0.1/30 per step by default;
     - ``reward_distance`` = -distance × |next checkpoint - tip| (cm), 0 once all are reached.
@@ -265,6 +267,9 @@ class CervicalPassageEnv(gym.Env):
         tol = self.config.checkpoint_tolerance_mm * 1e-3
         while (self._checkpoint_index < len(cps) and s[0] >= cps[self._checkpoint_index] - tol
                and dist[0] <= lumen + 2e-3):
+            if self._checkpoint_index == len(cps) - 1 and not tip_reached_cavity(self.anatomy, tip):
+                break  # the last one, in the cavity, counts only with the success test: until then its
+                # distance term keeps pulling (else an agent could stop 0.5 mm short, owing nothing)
             self._checkpoint_index += 1
         return self._checkpoint_index - before
 

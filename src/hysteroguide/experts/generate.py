@@ -19,6 +19,8 @@ from ..envs.cervical_passage import CervicalPassageEnv
 from ..metrics import attempt_metrics, paper_summary
 from .trials import expert_config, run_cohort
 
+COHORT_CACHE_FORMAT = 2  # bumped when the env's rewards or observations change (2: the last checkpoint)
+
 PAPER_EXPERTS = {  # seed paper, Results: medians ± SD of 5 clinicians x 5 trials
     "max_force_N": (1.32, 0.79),
     "execution_time_s": (18.98, 19.31),
@@ -95,6 +97,7 @@ def default_demos(anatomy: AnatomyParams | None = None, *, seed: int = 0, worker
 
 def default_demos_root(anatomy: AnatomyParams, seed: int = 0) -> Path:
     """The cache folder of :func:`default_demos` for this anatomy and cohort seed."""
-    key = hashlib.sha256(json.dumps({"anatomy": anatomy.to_dict(), "seed": seed, "v": __version__},
+    key = hashlib.sha256(json.dumps({"anatomy": anatomy.to_dict(), "seed": seed, "v": __version__,
+                                     "format": COHORT_CACHE_FORMAT},
                                     sort_keys=True).encode()).hexdigest()[:16]
     return cache_dir() / "demos" / f"cohort-{key}"

@@ -15,6 +15,9 @@ from ..envs.config import EnvConfig
 from .cohort import EXPERTS
 from .motion import ExpertPolicy
 
+# the experts by median trial time on the default anatomy (hesitant 64.7 s, cautious 35.9 s, tremulous 20.2 s,
+# steady 16.4 s, brisk 11.8 s: README cohort table)
+LONGEST_FIRST = ("hesitant", "cautious", "tremulous", "steady", "brisk")
 EXPERT_TRIAL_LIMIT_S = 120.0  # experts are not bound by the agent's 20 s (paper: 18.98 ± 19.31 s) [E]
 
 
@@ -65,8 +68,11 @@ def run_cohort(params: AnatomyParams, n_experts: int, n_trials: int, seed: int, 
         raise ValueError(f"n_trials={n_trials} must be >= 1")
     jobs = [(e, t) for e in range(n_experts) for t in range(n_trials)]
     workers = workers or min(2, os.cpu_count() or 1, len(jobs))
+    # longest trials first, so the workers finish together (results are re-sorted; seeds are per trial)
+    rank = {name: i for i, name in enumerate(LONGEST_FIRST)}
+    jobs_by_length = sorted(jobs, key=lambda job: rank.get(EXPERTS[job[0]].name, len(rank)))
     results: list[RecordedEpisode] = []
-    for res in _map(jobs, params, seed, workers):
+    for res in _map(jobs_by_length, params, seed, workers):
         results.append(res)
         if progress is not None:
             progress(res)
