@@ -248,3 +248,17 @@ def test_policy_file_is_the_best_evaluated_one(short_env, small_demos, tmp_path)
 
     out = run_episode(short_env, chosen, EVAL_SEED_BASE)
     assert out.total_reward == pytest.approx(max(evals)[1])
+
+
+def test_training_stops_after_k_perfect_evaluations(short_env, small_demos, tmp_path, monkeypatch):
+    _, demos = small_demos
+    cfg = tiny("fast", 10, eval_every=2, eval_episodes=1, stop_after_perfect_evals=2)
+    trainer = Trainer(cfg, tmp_path / "run", short_env, demos=demos.transitions(), tensorboard=False)
+    scores = iter([0.0, 1.0, 1.0, 1.0, 1.0])
+    monkeypatch.setattr(trainer, "evaluate", lambda n: {"eval/success_rate": next(scores),
+                                                        "eval/return_mean": 0.0})
+    result = trainer.run()
+    assert result.stopped_early and result.episodes == 6  # evaluations at 2 (0 %), 4 and 6 (100 %)
+    assert load_checkpoint(tmp_path / "run" / "checkpoint.pt")["stopped_early"]
+    again = Trainer(cfg, tmp_path / "run", short_env, demos=demos.transitions(), resume=True, tensorboard=False)
+    assert again.run().episodes == 6  # a finished run stays finished

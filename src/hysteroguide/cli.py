@@ -382,6 +382,9 @@ def train(
     from .report.figures import reward_curve
 
     reward_curve(read_metrics(out), out / "reward_curve.png", title=f"SAC ({cfg.preset} preset): episode reward")
+    if result.stopped_early:
+        console.print(f"stopped after {result.episodes} episodes: {s.stop_after_perfect_evals} evaluations in a row "
+                      f"succeeded on every start")
     console.print(f"{result.episodes} episodes, {result.env_steps} env steps, {result.updates} updates in "
                   f"{result.elapsed_s / 60:.1f} min; success over the last {min(20, result.episodes)} episodes "
                   f"{100 * result.success_rate_last:.0f} %")

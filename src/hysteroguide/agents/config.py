@@ -7,7 +7,9 @@ Two presets (``PRESETS``):
   in the pattern 4 replay-buffer updates : 1 expert update, 1000 episodes of at most 20 s.
 - ``fast`` -- the modern options that learned the task fastest in our measurements (see the README): twin-Q
   SAC with a learned temperature, LayerNorm critics, symmetric 50/50 demo/online batches (RLPD, Ball et al.
-  2023) and an update-to-data ratio of 4.
+  2023) and an update-to-data ratio of 4; it evaluates every 10 episodes, keeps the best-evaluated policy and
+  stops once 3 evaluations in a row succeeded on every start (past ~70 episodes its Q values kept growing and the
+  policy began to stall before the cavity).
 
 Both are TOML round-trippable (:func:`config_to_toml`, :func:`config_from_toml`); every run writes its resolved
 config beside its results.
@@ -100,6 +102,7 @@ class ScheduleConfig:
     checkpoint_every: int = 10  # episodes between checkpoints
     eval_every: int = 0  # episodes between deterministic evaluations (0: none during training)
     eval_episodes: int = 10
+    stop_after_perfect_evals: int = 0  # stop once this many evaluations in a row succeeded on every start (0: never)
     seed: int = 0
 
     def __post_init__(self) -> None:
@@ -114,6 +117,7 @@ class ScheduleConfig:
         _check_int(self, "checkpoint_every", 1, 10_000_000)
         _check_int(self, "eval_every", 0, 10_000_000)
         _check_int(self, "eval_episodes", 1, 100_000)
+        _check_int(self, "stop_after_perfect_evals", 0, 1_000_000)
         _check_int(self, "seed", 0, 2**31 - 1)
 
     @property
@@ -249,7 +253,7 @@ PRESETS: dict[str, TrainConfig] = {
         SACConfig(variant="modern", n_critics=2, critic_subset=2, layer_norm=True, learn_alpha=True),
         ScheduleConfig(episodes=100, pretrain_updates=1000, update_every=1, updates_per_round=4,
                        replay_per_expert=0, demo_fraction=0.5, learning_starts=256, checkpoint_every=10,
-                       eval_every=10, eval_episodes=5),
+                       eval_every=10, eval_episodes=5, stop_after_perfect_evals=3),
         "fast"),
 }
 

@@ -68,6 +68,7 @@ class TrainResult:
     elapsed_s: float
     success_rate_last: float
     policy_path: Path
+    stopped_early: bool = False
 
 
 class BatchSchedule:
@@ -134,6 +135,8 @@ class Trainer:
         self.elapsed_s = 0.0
         self.recent: deque[float] = deque(maxlen=SUCCESS_WINDOW)
         self.best: dict[str, Any] | None = None  # {"score": [success, return], "episode", "policy"}
+        self.eval_history: list[float] = []  # success rate of each periodic evaluation
+        self.stopped_early = False
         if checkpoint is not None:
             self._restore(checkpoint)
         write_text(self.run_dir / CONFIG_FILE, config_to_toml(config))
@@ -154,7 +157,7 @@ class Trainer:
                 self.pretrained = True
                 self.elapsed_s = time.perf_counter() - t_start
                 self._checkpoint()
-            while self.episode < s.episodes:
+            while self.episode < s.episodes and not self.stopped_early:
                 row = self._episode()
                 self.elapsed_s = time.perf_counter() - t_start
                 row["time/elapsed_s"] = self.elapsed_s
@@ -163,10 +166,15 @@ class Trainer:
                     row.update(self.evaluate(s.eval_episodes))
                     row["time/eval_s"] = time.perf_counter() - te
                     self._keep_if_best(row)
+                    self.eval_history.append(row["eval/success_rate"])
+                    k = s.stop_after_perfect_evals
+                    if k and len(self.eval_history) >= k and min(self.eval_history[-k:]) >= 1.0:
+                        self.stopped_early = True
+                        row["train/stopped_early"] = 1
                 if self.on_episode is not None:
                     self.on_episode(row)
                 self._log(row)
-                if self.episode % s.checkpoint_every == 0 or self.episode == s.episodes:
+                if self.episode % s.checkpoint_every == 0 or self.episode == s.episodes or self.stopped_early:
                     self._checkpoint()
             policy_path = self.save_policy(self.run_dir / POLICY_FILE)
             if self.best is not None and self.best["episode"] != self.episode:
@@ -177,7 +185,7 @@ class Trainer:
                 self.writer.close()
         rate = float(np.mean(self.recent)) if self.recent else 0.0
         return TrainResult(self.run_dir, self.episode, self.env_steps, self.agent.n_updates, self.elapsed_s, rate,
-                           policy_path)
+                           policy_path, self.stopped_early)
 
     def _pretrain(self) -> None:
         n = self.config.schedule.pretrain_updates
@@ -309,7 +317,8 @@ class Trainer:
                  "episode": self.episode, "env_steps": self.env_steps, "counts": dict(self.counts),
                  "schedule_position": self.schedule.position, "pretrained": self.pretrained,
                  "elapsed_s": self.elapsed_s, "recent": list(self.recent), "agent": self.agent.state_dict(),
-                 "replay": self.replay.state_dict(), "sampler": self.sampler.get_state(), "best": self.best}
+                 "replay": self.replay.state_dict(), "sampler": self.sampler.get_state(), "best": self.best,
+                 "eval_history": list(self.eval_history), "stopped_early": self.stopped_early}
         write_with(self.run_dir / CHECKPOINT_FILE, lambda p: torch.save(state, p))
 
     def _restore(self, ck: dict[str, Any]) -> None:
@@ -325,6 +334,8 @@ class Trainer:
             self.elapsed_s = float(ck["elapsed_s"])
             self.recent.extend(float(x) for x in ck["recent"])
             self.best = ck.get("best")
+            self.eval_history = [float(x) for x in ck.get("eval_history", [])]
+            self.stopped_early = bool(ck.get("stopped_early", False))
         except (KeyError, RuntimeError, ValueError, TypeError) as exc:
             raise TrainingError(f"{path}: damaged checkpoint ({type(exc).__name__}: "
                                 f"{str(exc).splitlines()[0] if str(exc) else ''})") from None
