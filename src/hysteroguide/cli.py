@@ -515,7 +515,7 @@ def evaluate(
 @app.command()
 def reproduce(
     out: OutOpt,
-    preset: Annotated[str, typer.Option(help="quick (fast agent, ~10 min), paper (the paper's 1000 episodes, "
+    preset: Annotated[str, typer.Option(help="quick (fast agent, ~8 min), paper (the paper's 1000 episodes, "
                                              "hours) or tiny (a smoke test).")] = "quick",
     seed: Annotated[int, typer.Option(help="Training and evaluation seed.")] = 0,
     anatomy: AnatomyOpt = None,

@@ -118,7 +118,9 @@ and is compared over successful attempts only.</p>
 8–12 Hz tremor, pauses at the internal os, force regulation by feel) calibrated to the paper's expert medians —
 not recordings of clinicians. Forces come from our co-rotational FEM tissue model of a parametric uterus, not
 from patients, so the absolute numbers describe this simulator; the comparison between agent and cohort is the
-result. The agent acts at 30 Hz with at most 30 mm/s and 15°/s.</p>
+result. The agent acts at 30 Hz with at most 30 mm/s and 15°/s: the 6 mm approach and the canal take it at
+least about 1.1 s, and a passage that fast loading the wall so little is a property of this tissue model, not
+evidence that it would be safe in a patient. A failed attempt has no execution time; its forces still count.</p>
 <h2>Run</h2><table>{info_rows}</table>
 </body></html>
 """
