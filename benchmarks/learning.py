@@ -62,6 +62,7 @@ def main() -> int:
     rows = []
     for name in names:
         cfg = FAST.replace(**{"schedule.episodes": args.episodes, "schedule.eval_every": args.eval_every,
+                              "schedule.stop_after_perfect_evals": 0,
                               "schedule.eval_episodes": args.eval_episodes, **VARIANTS[name]})
         with tempfile.TemporaryDirectory() as tmp:
             t0 = time.perf_counter()
