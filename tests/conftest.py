@@ -35,6 +35,7 @@ def small_demos(small_params, tmp_path_factory):
     """A demo dataset of two scripted (CentrelinePolicy) episodes on the small anatomy: (root, Demos)."""
     from hysteroguide.datasets import DemoDataset, load_demos
     from hysteroguide.envs.cervical_passage import CervicalPassageEnv
+    from hysteroguide.envs.rollout import run_episode
     from hysteroguide.envs.scripted import CentrelinePolicy
 
     root = tmp_path_factory.mktemp("small-demos")
@@ -42,9 +43,5 @@ def small_demos(small_params, tmp_path_factory):
     rec = DemoDataset.create(root, env, algorithm_name="CentrelinePolicy").recorder(env)
     policy = CentrelinePolicy(env.anatomy)
     for seed in (1, 2):
-        obs, _ = rec.reset(seed=seed)
-        while True:
-            obs, _, terminated, truncated, _ = rec.step(policy(obs))
-            if terminated or truncated:
-                break
+        run_episode(rec, policy, seed)
     return root, load_demos(root)

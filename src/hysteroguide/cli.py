@@ -418,6 +418,23 @@ def _load_policy_env(policy: Path, params: AnatomyParams | None):
     return pol, env
 
 
+def _run_policy(policy: Path, episodes: int, seed: int, anatomy: Path | None, set_: list[str] | None):
+    """Load ``policy`` (and its env, or the given anatomy) and run it deterministically with a progress bar."""
+    import torch
+
+    from .evaluation import evaluate_policy
+
+    torch.set_num_threads(1)
+    if not 1 <= episodes <= 10_000:
+        fail(f"--episodes {episodes} must be in [1, 10000]")
+    params = load_params(anatomy, set_) if (anatomy is not None or set_) else None
+    pol, env = _load_policy_env(policy, params)
+    with _progress() as bar:
+        task = bar.add_task("episodes", total=episodes)
+        return evaluate_policy(pol, env, episodes, seed=seed,
+                               progress=lambda i, o: bar.update(task, completed=i, description=o.outcome))
+
+
 def _print_attempts(title: str, summary: dict) -> None:
     names = {"max_force_N": "F_max (N)", "execution_time_s": "t_e (s)", "integral_force_Ns": "F_i (N·s)",
              "force_fft": "F_FFT"}
@@ -437,19 +454,7 @@ def play(
     set_: SetOpt = None,
 ) -> None:
     """Run a trained policy deterministically; print its success rate and the paper's four metrics."""
-    import torch
-
-    torch.set_num_threads(1)
-    if not 1 <= episodes <= 10_000:
-        fail(f"--episodes {episodes} must be in [1, 10000]")
-    params = load_params(anatomy, set_) if (anatomy is not None or set_) else None
-    pol, env = _load_policy_env(policy, params)
-    from .evaluation import evaluate_policy
-
-    with _progress() as bar:
-        task = bar.add_task("episodes", total=episodes)
-        ev = evaluate_policy(pol, env, episodes, seed=seed,
-                             progress=lambda i, o: bar.update(task, completed=i, description=o.outcome))
+    ev = _run_policy(policy, episodes, seed, anatomy, set_)
     summary = ev.summary()
     _print_attempts(f"Policy {policy}: median ± SD over {episodes} episodes", summary)
     if json_path is not None:
@@ -472,15 +477,8 @@ def evaluate(
     set_: SetOpt = None,
 ) -> None:
     """Run a policy deterministically, keep every Trajectory, write per-episode and summary metrics."""
-    import torch
-
-    torch.set_num_threads(1)
-    if not 1 <= episodes <= 10_000:
-        fail(f"--episodes {episodes} must be in [1, 10000]")
     if out.exists() and (not out.is_dir() or any(out.iterdir())):
         fail(f"--out {out}: already holds files; choose a new folder (nothing was changed)")
-    params = load_params(anatomy, set_) if (anatomy is not None or set_) else None
-    pol, env = _load_policy_env(policy, params)
     expert_metrics = None
     if experts is not None:
         from .datasets import DatasetError, load_demos
@@ -490,12 +488,9 @@ def evaluate(
             expert_metrics = [attempt_metrics(t) for t in load_demos(experts).trajectories()]
         except DatasetError as exc:
             fail(str(exc))
-    from .evaluation import compare_cohorts, evaluate_policy
+    from .evaluation import compare_cohorts
 
-    with _progress() as bar:
-        task = bar.add_task("episodes", total=episodes)
-        ev = evaluate_policy(pol, env, episodes, seed=seed,
-                             progress=lambda i, o: bar.update(task, completed=i, description=o.outcome))
+    ev = _run_policy(policy, episodes, seed, anatomy, set_)
     ev.save(out)
     summary = {"policy": str(policy), "seed": seed, **ev.summary()}
     _print_attempts(f"Policy {policy}: median ± SD over {episodes} episodes", summary)

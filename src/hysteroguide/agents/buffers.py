@@ -65,8 +65,17 @@ class TransitionBuffer:
         self.size = min(self.size + 1, self.capacity)
 
     def add_many(self, obs, act, rew, next_obs, terminated) -> None:
-        for row in zip(obs, act, rew, next_obs, terminated, strict=True):
-            self.add(*row)
+        n = len(rew)
+        if n == 0:
+            return
+        if n > self.capacity:  # only the newest fit
+            obs, act, rew, next_obs, terminated = (x[-self.capacity:] for x in (obs, act, rew, next_obs, terminated))
+            n = self.capacity
+        idx = (self.ptr + np.arange(n)) % self.capacity
+        for name, value in (("obs", obs), ("act", act), ("rew", rew), ("next_obs", next_obs), ("done", terminated)):
+            getattr(self, name)[idx] = torch.as_tensor(np.asarray(value, dtype=np.float32))
+        self.ptr = int((self.ptr + n) % self.capacity)
+        self.size = min(self.size + n, self.capacity)
 
     def sample(self, n: int, generator: torch.Generator) -> Batch:
         if self.size == 0:

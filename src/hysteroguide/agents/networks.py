@@ -105,12 +105,3 @@ class TanhGaussianPolicy(nn.Module):
 
     def deterministic(self, obs: torch.Tensor) -> torch.Tensor:
         return torch.tanh(self._dist(obs)[0])
-
-    def log_prob(self, obs: torch.Tensor, action: torch.Tensor) -> torch.Tensor:
-        """log pi(action|obs) of a squashed action in (-1, 1) (clamped just inside for finite values)."""
-        mu, log_std = self._dist(obs)
-        a = action.clamp(-1 + 1e-6, 1 - 1e-6)
-        u = torch.atanh(a)
-        z = (u - mu) / log_std.exp()
-        logp = (-0.5 * z.pow(2) - log_std - 0.5 * math.log(2 * math.pi)).sum(-1)
-        return logp - (2.0 * (LOG_2 - u - F.softplus(-2.0 * u))).sum(-1)

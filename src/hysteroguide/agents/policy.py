@@ -59,19 +59,27 @@ def save_policy(path: str | Path, net: TanhGaussianPolicy, *, obs_dim: int, act_
     return write_with(path, lambda p: torch.save(data, p))
 
 
-def load_policy(path: str | Path) -> TrainedPolicy:
+def read_versioned(path: str | Path, fmt: str, version: int, what: str,
+                   error: type[ValueError]) -> dict[str, Any]:
+    """A dict saved with ``torch.save`` carrying ``format`` = fmt and ``version``, read with ``weights_only``;
+    ``error(one line naming the file)`` when it is missing, unreadable, of another format or version."""
     path = Path(path)
     if not path.is_file():
-        raise PolicyError(f"{path}: policy file not found")
+        raise error(f"{path}: {what} not found")
     try:
         data = torch.load(path, map_location="cpu", weights_only=True)
     except Exception as exc:  # torch raises many types for a damaged file
-        raise PolicyError(f"{path}: not a readable policy file ({type(exc).__name__})") from None
-    if not isinstance(data, dict) or data.get("format") != POLICY_FORMAT:
-        raise PolicyError(f"{path}: not a hysteroguide policy file (expected format {POLICY_FORMAT!r})")
-    if data.get("version") != POLICY_VERSION:
-        raise PolicyError(f"{path}: policy file version {data.get('version')!r}; this release reads "
-                          f"{POLICY_VERSION}")
+        raise error(f"{path}: not a readable {what} ({type(exc).__name__})") from None
+    if not isinstance(data, dict) or data.get("format") != fmt:
+        raise error(f"{path}: not a hysteroguide {what} (expected format {fmt!r})")
+    if data.get("version") != version:
+        raise error(f"{path}: {what} version {data.get('version')!r}; this release reads {version}")
+    return data
+
+
+def load_policy(path: str | Path) -> TrainedPolicy:
+    path = Path(path)
+    data = read_versioned(path, POLICY_FORMAT, POLICY_VERSION, "policy file", PolicyError)
     try:
         lo, hi = data["log_std_bounds"]
         net = TanhGaussianPolicy(int(data["obs_dim"]), int(data["act_dim"]), tuple(data["hidden_sizes"]), lo, hi)

@@ -39,7 +39,7 @@ from ..envs.rollout import run_episode
 from ..envs.settings import env_settings
 from .buffers import Batch, TransitionBuffer
 from .config import TrainConfig, config_from_dict, config_to_dict, config_to_toml
-from .policy import save_policy
+from .policy import read_versioned, save_policy
 from .sac import SAC
 
 CHECKPOINT_FORMAT = "hysteroguide-checkpoint"
@@ -358,18 +358,7 @@ class Trainer:
 
 
 def load_checkpoint(path: str | Path) -> dict[str, Any]:
-    path = Path(path)
-    if not path.is_file():
-        raise TrainingError(f"{path}: checkpoint not found")
-    try:
-        ck = torch.load(path, map_location="cpu", weights_only=True)
-    except Exception as exc:  # torch raises many types for a damaged file
-        raise TrainingError(f"{path}: not a readable checkpoint ({type(exc).__name__})") from None
-    if not isinstance(ck, dict) or ck.get("format") != CHECKPOINT_FORMAT:
-        raise TrainingError(f"{path}: not a hysteroguide checkpoint")
-    if ck.get("version") != CHECKPOINT_VERSION:
-        raise TrainingError(f"{path}: checkpoint version {ck.get('version')!r}; this release reads "
-                            f"{CHECKPOINT_VERSION}")
+    ck = read_versioned(path, CHECKPOINT_FORMAT, CHECKPOINT_VERSION, "checkpoint", TrainingError)
     try:
         config_from_dict(ck["config"])
     except Exception as exc:
