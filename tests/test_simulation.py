@@ -12,6 +12,7 @@ from hysteroguide.anatomy import build_anatomy
 from hysteroguide.cli import app
 from hysteroguide.physics import ScopePose, ScriptedInsertion, SimulationUnstable, TissueSim, run_insertion
 from hysteroguide.physics.fem_sim import FemTissueSim
+from hysteroguide.physics.surface import FACET_SLACK_M, FACET_TOLERANCE_MAX_M
 
 
 @pytest.fixture(scope="module")
@@ -39,7 +40,8 @@ def test_zero_force_when_the_scope_touches_nothing(small_anatomy):
 def test_scripted_insertion_reaches_the_cavity_without_penetration(small_run):
     rec = small_run
     assert rec.finite and rec.reached_cavity
-    assert rec.max_penetration_m.max() < 0.01e-3  # < 0.01 mm at every step
+    # vertices stay out to the solver's tolerance; edges and faces dip at most their faceting tolerance
+    assert rec.max_penetration_m.max() < FACET_TOLERANCE_MAX_M + FACET_SLACK_M + 0.01e-3
     mag = np.linalg.norm(rec.force_n, axis=1)
     assert 0.2 < mag.max() < 10.0  # contact happened and stayed in a plausible range
     assert rec.n_contacts.max() > 0

@@ -19,7 +19,8 @@ import numpy as np
 from . import __version__
 from ._io import json_default, savez
 
-OUTCOMES = ("success", "unsafe_force", "unstable", "time_limit", "running", "aborted")
+OUTCOMES = ("success", "unsafe_force", "perforation", "false_passage", "unstable", "time_limit", "running", "aborted")
+FAILURE_OUTCOMES = ("perforation", "false_passage")  # tissue failure: the complications training prevents
 _PHYSICS_FIELDS = ("time_s", "command_tip_m", "command_axis", "tip_m", "axis", "force_n", "checkpoint_index")
 _CONTROL_FIELDS = ("action_time_s", "actions")
 

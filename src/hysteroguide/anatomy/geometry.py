@@ -169,7 +169,12 @@ class CanalGeometry:
 
     def project(self, points: np.ndarray, n: int = 600) -> tuple[np.ndarray, np.ndarray]:
         """Closest centreline arc length and distance for each point (dense sampling)."""
-        s, c = self.centreline_samples(n, extra_m=0.02)
+        key = ("project", n)
+        cached = self.__dict__.get("_samples_cache", {}).get(key)
+        if cached is None:  # the geometry is immutable: sample the centreline once (~0.1 ms a call saved)
+            cached = self.centreline_samples(n, extra_m=0.02)
+            object.__setattr__(self, "_samples_cache", {**self.__dict__.get("_samples_cache", {}), key: cached})
+        s, c = cached
         pts = np.atleast_2d(points)
         d2 = ((pts[:, None, :] - c[None, :, :]) ** 2).sum(-1)
         k = d2.argmin(1)

@@ -140,6 +140,20 @@ class AnatomyParams:
         default=0.1,
         metadata=_range(0.0, 10.0, "organs around the mobile corpus (bladder, bowel): ~1 kPa over ~10 mm [E]"),
     )
+    cervix_failure_force_n: float = field(
+        default=10.0,
+        metadata=_range(
+            5.0, 30.0, "tip force that opens a false passage in the cervix: ~0.5 MPa under the 2.5 mm tip vs"
+            " 0.40 MPa the internal os resists in balloon dilation (Trials 2015) [D/E]"
+        ),
+    )
+    corpus_failure_force_n: float = field(
+        default=15.0,
+        metadata=_range(
+            5.0, 60.0, "tip force that perforates the corpus: inserters 12-14 N did not, a sound at"
+            " 17.9 ± 7.6 N did (Duncan 2021); 20-54 N in review (Goldstuck 2014) [S/E]"
+        ),
+    )
     # --- meshes and checkpoints ------------------------------------------------------------------------------
     target_tetrahedra: int = field(
         default=2900,
@@ -272,7 +286,7 @@ class AnatomyParams:
 TISSUE_FIELDS = frozenset({
     "external_os_young_kpa", "internal_os_young_kpa", "myometrium_young_kpa", "poisson_ratio", "density_kg_m3",
     "loss_tangent", "damping_reference_hz", "friction_coefficient", "cervix_support_kpa_per_mm",
-    "corpus_support_kpa_per_mm",
+    "corpus_support_kpa_per_mm", "cervix_failure_force_n", "corpus_failure_force_n",
 })
 """Fields that change the tissue but not the geometry: meshes are shared across them."""
 

@@ -14,7 +14,7 @@ from gymnasium import spaces
 from .. import __version__
 from ..anatomy import Anatomy, AnatomyParams, build_anatomy
 from ..physics import PHYSICS_DT_S, ScopePose, ScriptedInsertion, SimulationUnstable, TissueSim, tip_reached_cavity
-from ..trajectory import Trajectory, TrajectoryBuilder
+from ..trajectory import FAILURE_OUTCOMES, Trajectory, TrajectoryBuilder
 from .config import AnatomyRandomization, EnvConfig, RewardWeights
 
 CM = 1e-2
@@ -71,15 +71,18 @@ class CervicalPassageEnv(gym.Env):
     ``r = reward_checkpoint + reward_force + reward_time + reward_distance`` (the paper's r = r_c - r_F - r_t -
     r_d) with weights from :class:`RewardWeights` (checkpoint=200, force=2.0, time=0.1, distance=0.4):
 
-    - ``reward_checkpoint`` = checkpoint × (number of checkpoints reached during this step); a checkpoint is
-      reached when the tip passes it (within ``checkpoint_tolerance_mm``) inside the lumen; the last one, in
-      the cavity, only together with success (tip in the cavity, past it);
+    - ``reward_checkpoint`` = checkpoint × (number of checkpoints reached during this step); checkpoints count
+      in order, checked at every physics step: the next one is reached when the tip passes it (within
+      ``checkpoint_tolerance_mm``) inside the lumen and at most ``checkpoint_window_mm`` beyond it, so a tip
+      that reaches the cavity any other way than along the canal counts none; the last one, in the cavity,
+      only together with success (tip in the cavity, past it);
     - ``reward_force`` = -force × mean |F| over the step's physics steps (N);
     - ``reward_time`` = -time × dt_control (s), i.e. -0.1/30 per step by default;
     - ``reward_distance`` = -distance × |next checkpoint - tip| (cm), 0 once all are reached.
 
     ``info`` holds these four signed terms (their sum is exactly the reward), ``checkpoint_index`` (checkpoints
-    reached so far), ``force_N`` (vector at the last physics step), ``outcome``, ``time_s``, ``tip_position_m``.
+    reached so far), ``force_N`` (vector at the last physics step), ``outcome``, ``time_s``, ``tip_position_m``,
+    ``failure`` (``None``, or the tissue-failure event as a dict).
 
     ## Starting state
     The tip 6 mm outside the external os on the approach axis (+x), the axis along +x, plus Gaussian noise from
@@ -90,6 +93,12 @@ class CervicalPassageEnv(gym.Env):
     - Terminated, ``outcome="success"``: the last checkpoint (inside the cavity) is reached and the tip is in the
       cavity.
     - Terminated, ``outcome="unsafe_force"``: |F| exceeded ``unsafe_force_n`` (default 10 N) at a physics step.
+    - Terminated, ``outcome="false_passage"`` / ``"perforation"``: the tissue failed (FEM backend,
+      :mod:`hysteroguide.physics.failure`): a sustained tip force above the anatomy's failure threshold (cervix
+      10 N, corpus 15 N), or, as a backstop, the scope inside the tissue volume or its axis through a wall; in
+      the cervix (to the internal os) a false passage, beyond it a perforation. ``info["failure"]`` and the
+      Trajectory's ``metadata["failure"]`` hold the event (criterion, region, time, tip position, force). With
+      the default ``unsafe_force_n`` the unsafe-force stop usually comes first; raise it to experience failure.
     - Terminated, ``outcome="unstable"``: the physics reported a numerical blow-up (never raised in training).
     - Truncated, ``outcome="time_limit"``: ``max_episode_time_s`` (20 s, the paper's limit) of simulated time;
       registration also sets ``max_episode_steps`` = 600 (20 s at 30 Hz).
@@ -103,7 +112,9 @@ class CervicalPassageEnv(gym.Env):
     (``"fem"`` or ``"mujoco"``), ``render_mode`` (``None`` or ``"rgb_array"``: a mid-sagittal view).
 
     ## Version history
-    - v0: first release (paper state, action and reward).
+    - v0: first release (paper state, action and reward); solid tissue (contact against vertices, edges and
+      faces of the lumen and the outer surface), tissue failure outcomes and in-order checkpoints added in place
+      (issue 18: before, the scope could pass through walls).
     """
 
     metadata = {"render_modes": ["rgb_array"], "render_fps": 30}
@@ -168,6 +179,7 @@ class CervicalPassageEnv(gym.Env):
         self._checkpoint_index = 0
         self._last_force = np.zeros(3)
         self._outcome = "running"
+        self._failure: dict[str, Any] | None = None
         self._done = False
 
     # --- gymnasium API ----------------------------------------------------------------------------------
@@ -215,6 +227,7 @@ class CervicalPassageEnv(gym.Env):
         n = self.config.frame_skip
         forces = []
         outcome = "running"
+        reached = 0
         for k in range(1, n + 1):
             u = k / n
             cmd = ScopePose.make((1 - u) * prev_tip + u * self._cmd_tip,
@@ -227,12 +240,17 @@ class CervicalPassageEnv(gym.Env):
                 break
             self._last_force = res.force_n
             forces.append(float(np.linalg.norm(res.force_n)))
+            reached += self._advance_checkpoints(res.tip_position)
             builder.add_physics_step(res.time_s, cmd.tip_position, cmd.axis, res.tip_position, res.axis,
                                      res.force_n, self._checkpoint_index)
             if forces[-1] > self.config.unsafe_force_n:
                 outcome = "unsafe_force"
                 break
-        reached = self._advance_checkpoints()
+            if res.failure is not None:
+                outcome = res.failure.kind
+                self._failure = res.failure.to_dict()
+                builder.metadata["failure"] = self._failure
+                break
         tip = self.sim.scope_pose().tip_position
         if outcome == "running" and self._checkpoint_index == len(self.anatomy.checkpoints) \
                 and tip_reached_cavity(self.anatomy, tip):
@@ -240,7 +258,7 @@ class CervicalPassageEnv(gym.Env):
         truncated = outcome == "running" and self.sim.time_s >= self.config.max_episode_time_s - 1e-9
         if truncated:
             outcome = "time_limit"
-        terminated = outcome in ("success", "unsafe_force", "unstable")
+        terminated = outcome in ("success", "unsafe_force", "unstable", *FAILURE_OUTCOMES)
 
         terms = {
             "reward_checkpoint": self.weights.checkpoint * reached,
@@ -257,21 +275,23 @@ class CervicalPassageEnv(gym.Env):
         return self._observation(), float(reward), terminated, truncated, self._info(terms)
 
     # --- helpers ------------------------------------------------------------------------------------------
-    def _advance_checkpoints(self) -> int:
-        """Count checkpoints the tip has passed (along the centreline, within the lumen) since the last call."""
+    def _advance_checkpoints(self, tip: np.ndarray) -> int:
+        """Count the next checkpoint if the tip has just passed it along the canal (at most one per physics
+        step: at the action limit the tip moves 0.2 mm per step, the checkpoints are millimetres apart)."""
         cps = self.anatomy.checkpoint_arclength_m
-        tip = self.sim.scope_pose().tip_position
+        i = self._checkpoint_index
+        if i >= len(cps):
+            return 0
         s, dist = self.anatomy.geometry.project(tip.reshape(1, 3))
         lumen = float(self.anatomy.geometry.lumen_radius(s)[0])
-        before = self._checkpoint_index
         tol = self.config.checkpoint_tolerance_mm * 1e-3
-        while (self._checkpoint_index < len(cps) and s[0] >= cps[self._checkpoint_index] - tol
-               and dist[0] <= lumen + 2e-3):
-            if self._checkpoint_index == len(cps) - 1 and not tip_reached_cavity(self.anatomy, tip):
-                break  # the last one, in the cavity, counts only with the success test: until then its
-                # distance term keeps pulling (else an agent could stop 0.5 mm short, owing nothing)
-            self._checkpoint_index += 1
-        return self._checkpoint_index - before
+        if not (cps[i] - tol <= s[0] <= cps[i] + self.config.checkpoint_window_mm * 1e-3 and dist[0] <= lumen + 2e-3):
+            return 0
+        if i == len(cps) - 1 and not tip_reached_cavity(self.anatomy, tip):
+            return 0  # the last one, in the cavity, counts only with the success test: until then its
+            # distance term keeps pulling (else an agent could stop 0.5 mm short, owing nothing)
+        self._checkpoint_index += 1
+        return 1
 
     def _distance_to_next_m(self) -> float:
         if self._checkpoint_index >= len(self.anatomy.checkpoints):
@@ -297,6 +317,7 @@ class CervicalPassageEnv(gym.Env):
             "outcome": self._outcome,
             "time_s": self.sim.time_s,
             "tip_position_m": self.sim.scope_pose().tip_position,
+            "failure": self._failure,
         }
 
     def _metadata(self) -> dict[str, Any]:

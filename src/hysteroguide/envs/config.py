@@ -67,7 +67,10 @@ class EnvConfig:
     max_episode_time_s: float = 20.0  # the paper's episode limit
     max_translation_mm_s: float = 30.0  # |action| = 1 moves the commanded tip 1 mm per 1/30 s: a few cm/s [E]
     max_rotation_deg_s: float = 15.0  # 0.5 degree of pitch/yaw per control step [E]
-    unsafe_force_n: float = 10.0  # >= 10 N at a wall: damage / perforation risk (clinical-parameters §4) [E]
+    unsafe_force_n: float = 10.0  # >= 10 N at a wall: damage / perforation risk (clinical-parameters §4) [E];
+    # the training termination. Raise it (e.g. 1000) to let perforation and false passage be experienced: the
+    # tissue fails at the anatomy's cervix_failure_force_n / corpus_failure_force_n (10 / 15 N at the tip)
+    checkpoint_window_mm: float = 3.0  # a checkpoint counts only while the tip is at most this far past it [E]
     checkpoint_tolerance_mm: float = 0.5  # a checkpoint counts once the tip is this close to passing it
     reset_noise_mm: float = 0.5  # start-pose noise: tip offset SD per axis
     reset_noise_deg: float = 1.0  # start-pose noise: axis tilt SD

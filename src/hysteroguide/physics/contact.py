@@ -1,12 +1,19 @@
-"""Scope–lumen contact as constraints with Coulomb friction, solved on the exact Delassus operator.
+"""Scope–tissue contact as constraints with Coulomb friction, solved on the exact Delassus operator.
 
-Each collision-surface vertex p_i (bound barycentrically to a tetrahedron) must stay outside the scope capsule:
-g_i = |p_i - c_i| - r >= 0, c_i the closest point on the scope axis. Per candidate (gap below a margin) the
-rows are the normal n_i and two tangents (along the shaft and around it). With the implicit tissue matrix A
-factorised once, the compliance A^-1 of every node a collision vertex can move is precomputed, so the
-Delassus operator W = G A^-1 G^T + G_s M_s^-1 G_s^T (scope coupling included) is exact each step. The mixed
-complementarity problem u = dt W lam + b, 0 <= u_n ⊥ lam_n >= 0, |lam_t| <= mu lam_n (stick when inside the
-cone) is solved by projected block Gauss-Seidel, warm-started per vertex from the previous step.
+The collision surface (:mod:`.surface`: the lumen and the outer surface) must stay outside the scope capsule.
+Its features are vertices, edge interiors and face interiors (faces against the tip hemisphere), so the
+capsule–triangle distance is exact and the rounded tip cannot slip between vertices (issue 18; the design in
+``shared/reference/contact-no-tunnelling.md`` §5). Each feature's closest surface point is a barycentric
+combination of at most 3 collision vertices, each bound to a tetrahedron, so a row touches at most 12 nodes:
+g = |p - c| - r (+ the faceting tolerance of edges and faces) >= 0, c the closest point on the scope axis. Per
+candidate (gap below a margin) the rows are the normal and two tangents (along the shaft and around it). With
+the implicit tissue matrix A factorised once, the compliance A^-1 of every node a collision vertex can move is
+precomputed, so the Delassus operator W = G A^-1 G^T + G_s M_s^-1 G_s^T (scope coupling included) is exact each
+step. The mixed complementarity problem u = dt W lam + b, 0 <= u_n ⊥ lam_n >= 0, |lam_t| <= mu lam_n (stick
+inside the cone) is solved by projected block Gauss-Seidel, warm-started per feature from the previous step.
+
+Candidates cover the motion of a step: a feature is in the solve when its gap is below a margin plus twice
+what the scope surface beside it and the feature's own vertices moved in the last step (§5b).
 """
 
 from __future__ import annotations
@@ -15,12 +22,16 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from . import _contact_kernels as ck
 from . import _fem_kernels as kern
 from .fem import CorotationalFEM
+from .surface import CollisionSurface, build_collision_surface
 from .types import ScopeParams
 
-CONTACT_MARGIN_M = 0.05e-3  # candidates: closer than this plus 2x what the scope swept in the last step
-PENETRATION_TOLERANCE_M = 2e-6  # a step leaving a vertex deeper than this is re-solved with a wider margin
+CONTACT_MARGIN_M = 0.05e-3  # candidates: closer than this plus 2x what scope and tissue moved in the last step
+PENETRATION_TOLERANCE_M = 2e-6  # a step leaving a feature deeper than this is re-solved with a wider margin
+DETECTION_CULL_M = 5e-3  # features farther than this beyond their vertices' reach are not measured [E]
+TIP_CONE_COS = 0.5  # tip force: rows on the tip hemisphere within 60° of the axis (design §5e) [E]
 PGS_MAX_SWEEPS = 50
 PGS_TOLERANCE = 1e-4  # relative change of the multipliers: forces to ~1e-4 N (1e-5 with 150 sweeps gave
 # the same cohort medians to 4 digits and was 15 % slower)
@@ -28,7 +39,10 @@ PGS_TOLERANCE = 1e-4  # relative change of the multipliers: forces to ~1e-4 N (1
 
 @dataclass
 class ContactSolution:
-    vertices: np.ndarray  # (k,) collision-vertex indices
+    features: np.ndarray  # (k,) feature ids (vertices, then edges, then faces; see surface.py)
+    nodes: np.ndarray  # (k, 12) tissue nodes each row's surface point is bound to
+    weights: np.ndarray  # (k, 12) their weights (0 in unused slots)
+    closest_t: np.ndarray  # (k,) closest axis point, m behind the tip centre (0: the tip hemisphere)
     frames: np.ndarray  # (k, 3, 3) rows: normal (out of the scope), shaft tangent, circumferential tangent
     levers: np.ndarray  # (k, 3) contact point on the scope minus the scope reference point
     forces: np.ndarray  # (k, 3) multipliers along the frame rows: force ON the tissue, N
@@ -39,92 +53,154 @@ class ContactSolution:
         return int(np.count_nonzero(self.forces[:, 0] > 0.0))
 
     def force_on_scope(self) -> np.ndarray:
-        return -np.einsum("ka,kar->r", self.forces, self.frames) if len(self.vertices) else np.zeros(3)
+        return -np.einsum("ka,kar->r", self.forces, self.frames) if len(self.features) else np.zeros(3)
 
     def torque_on_scope(self) -> np.ndarray:
-        if not len(self.vertices):
+        if not len(self.features):
             return np.zeros(3)
         f = np.einsum("ka,kar->kr", self.forces, self.frames)
         return -np.cross(self.levers, f).sum(0)
+
+    def tip_normal_force(self, axis: np.ndarray) -> float:
+        """Sum of the normal forces on the tip hemisphere within 60° of the axis (N): the load that could
+        break the tissue ahead of the scope."""
+        if not len(self.features):
+            return 0.0
+        ahead = (self.closest_t <= 0.0) & (self.frames[:, 0] @ axis >= TIP_CONE_COS)
+        return float(self.forces[ahead, 0].sum())
+
+
+def _empty_solution() -> ContactSolution:
+    return ContactSolution(np.zeros(0, dtype=np.int64), np.zeros((0, 12), dtype=np.int64), np.zeros((0, 12)),
+                           np.zeros(0), np.zeros((0, 3, 3)), np.zeros((0, 3)), np.zeros((0, 3)), 0)
+
+
+@dataclass
+class _Detection:
+    points: np.ndarray  # (V, 3) collision vertices mapped onto the tissue
+    gap: np.ndarray  # (n_features,)
+    close_t: np.ndarray
+    velocity: np.ndarray  # (V, 3) of the collision vertices
+    edge_s: np.ndarray
+    face_b: np.ndarray
+    crossings: int
 
 
 class ScopeContact:
     """Detection and solution of the contact between the scope and the collision surface."""
 
-    def __init__(self, fem: CorotationalFEM, scope: ScopeParams, friction: float) -> None:
-        anat = fem.anatomy
+    def __init__(self, fem: CorotationalFEM, scope: ScopeParams, friction: float,
+                 surface: CollisionSurface | None = None) -> None:
         self.fem = fem
         self.scope = scope
         self.mu = float(friction)
-        self.tet_index = np.ascontiguousarray(anat.collision.tet_index, dtype=np.int64)
-        self.weights = np.ascontiguousarray(anat.collision.weights, dtype=np.float64)
-        self.vertex_nodes = fem.tets[self.tet_index]  # (V, 4)
+        self.surface = surface or build_collision_surface(fem.anatomy, scope.radius_m)
+        s = self.surface
+        self.tet_index = s.vertex_tet
+        self.weights = s.vertex_weights
+        self.vertex_nodes = np.ascontiguousarray(fem.tets[self.tet_index])  # (V, 4)
         self.contact_nodes = np.unique(self.vertex_nodes)
         self._local = np.full(len(fem.rest), -1, dtype=np.int64)
         self._local[self.contact_nodes] = np.arange(len(self.contact_nodes))
         self.compliance = fem.compliance(self.contact_nodes)  # (3nc, 3nc)
-        self.points = np.zeros((len(self.tet_index), 3))
-        self.gaps = np.zeros(len(self.tet_index))
-        self._closest_t = np.zeros(len(self.tet_index))
-        self._warm = np.zeros((len(self.tet_index), 3))
+        nv, nf = s.n_vertices, s.n_features
+        self._tol = np.concatenate([np.zeros(nv), s.edge_tolerance_m, s.face_tolerance_m])
+        self._warm = np.zeros((nf, 3))
         self._slot = np.full(len(fem.rest), -1, dtype=np.int64)
+        self.state = self._detect(fem.x, fem.v, np.zeros(3), np.array([1.0, 0.0, 0.0]))
+        self._trial = self.state
 
     def reset(self) -> None:
         self._warm[:] = 0.0
 
-    def update_gaps(self, x: np.ndarray, centre: np.ndarray, axis: np.ndarray) -> np.ndarray:
-        """Map the collision vertices onto ``x`` and measure their gaps to the capsule."""
-        kern.map_points(x, self.fem.tets, self.tet_index, self.weights, self.points)
-        kern.capsule_gaps(self.points, centre, axis, self.scope.shaft_length_m, self.scope.radius_m,
-                          self.gaps, self._closest_t)
-        return self.gaps
+    def _detect(self, x: np.ndarray, v_nodes: np.ndarray, centre: np.ndarray, axis: np.ndarray) -> _Detection:
+        s = self.surface
+        nv = s.n_vertices
+        pts = np.empty((nv, 3))
+        vel = np.empty((nv, 3))
+        kern.map_points(x, self.fem.tets, self.tet_index, self.weights, pts)
+        kern.map_points(v_nodes, self.fem.tets, self.tet_index, self.weights, vel)
+        n = s.n_features
+        det = _Detection(pts, np.empty(n), np.empty(n), vel, np.empty(len(s.edges)),
+                         np.empty((len(s.triangles), 2)), 0)
+        det.crossings = int(ck.detect_features(
+            pts, s.edges, s.triangles, s.edge_tolerance_m, s.face_tolerance_m, s.edge_reach_m, s.face_reach_m,
+            centre, axis, self.scope.shaft_length_m, self.scope.radius_m, DETECTION_CULL_M, det.gap, det.close_t,
+            det.edge_s, det.face_b))
+        return det
+
+    @property
+    def points(self) -> np.ndarray:
+        return self.state.points
+
+    @property
+    def gaps(self) -> np.ndarray:
+        """Gap of every feature (vertices, edges, faces; edges and faces less their faceting tolerance)."""
+        return self.state.gap
+
+    def update_gaps(self, x: np.ndarray, centre: np.ndarray, axis: np.ndarray,
+                    v_nodes: np.ndarray | None = None) -> np.ndarray:
+        """Map the collision surface onto ``x`` and measure its features' gaps to the capsule."""
+        self.state = self._detect(x, self.fem.v if v_nodes is None else v_nodes, centre, axis)
+        return self.state.gap
 
     def candidates(self, v: np.ndarray, w: np.ndarray, axis: np.ndarray, margin: float) -> np.ndarray:
-        """Vertices closer than ``margin`` plus twice what the scope surface beside them sweeps in a step
-        for the rigid motion (v, w) about the tip centre."""
-        return kern.select_candidates(self.gaps, self._closest_t, axis, v, w, margin, self.fem.dt)
+        """Features closer than ``margin`` plus twice what the scope surface beside them (rigid motion (v, w)
+        about the tip centre) moves relative to their vertices in a step."""
+        st = self.state
+        return ck.select_candidates(st.gap, st.close_t, st.velocity, self.surface.edges, self.surface.triangles,
+                                    axis, v, w, margin, self.fem.dt)
 
-    def trial_gaps(self, x: np.ndarray, centre: np.ndarray, axis: np.ndarray) -> np.ndarray:
-        """Gaps for a trial state, leaving the committed points and gaps untouched until :meth:`commit_trial`."""
-        pts = np.empty_like(self.points)
-        gaps = np.empty_like(self.gaps)
-        closest = np.empty_like(gaps)
-        kern.map_points(x, self.fem.tets, self.tet_index, self.weights, pts)
-        kern.capsule_gaps(pts, centre, axis, self.scope.shaft_length_m, self.scope.radius_m, gaps, closest)
-        self._trial = (pts, gaps, closest)
-        return gaps
+    def trial_gaps(self, x: np.ndarray, v_nodes: np.ndarray, centre: np.ndarray, axis: np.ndarray) -> np.ndarray:
+        """Gaps for a trial state, leaving the committed state untouched until :meth:`commit_trial`."""
+        self._trial = self._detect(x, v_nodes, centre, axis)
+        return self._trial.gap
 
     def commit_trial(self) -> np.ndarray:
-        """Adopt the last trial state's points and gaps (the state the step committed)."""
-        self.points, self.gaps, self._closest_t = self._trial
-        return self.gaps
+        """Adopt the last trial state (the state the step committed)."""
+        self.state = self._trial
+        return self.state.gap
+
+    def max_penetration(self) -> float:
+        """Deepest point of the collision surface inside the scope (m, >= 0), faceting tolerance included."""
+        g = self.state.gap
+        near = g < 1.0
+        if not near.any():
+            return 0.0
+        return float(max(0.0, -(g[near] - self._tol[near]).min()))
+
+    @property
+    def axis_crossings(self) -> int:
+        """How many collision triangles the scope axis crosses in the committed state (0 unless tunnelled)."""
+        return self.state.crossings
 
     def solve(self, v_nodes: np.ndarray, centre: np.ndarray, axis: np.ndarray, v_scope: np.ndarray,
               w_scope: np.ndarray, mass_eff: float, inertia_eff: float, cand: np.ndarray) -> ContactSolution:
-        """Contact forces for the step, given unconstrained velocities (gaps from ``update_gaps``) and the
-        candidate vertices."""
+        """Contact forces for the step, given unconstrained velocities (committed detection) and the
+        candidate features."""
         dt = self.fem.dt
         k = len(cand)
         if k == 0:
             self._warm[:] = 0.0
-            return ContactSolution(cand, np.zeros((0, 3, 3)), np.zeros((0, 3)), np.zeros((0, 3)), 0)
-        frames, levers, W, b = kern.assemble_contact(
-            cand, self.points, self._closest_t, self.gaps, centre, axis, self.scope.radius_m, self.vertex_nodes,
-            self.weights, self._local, self.compliance, v_nodes, v_scope, w_scope, 1.0 / mass_eff,
-            1.0 / inertia_eff, dt, self._slot)
+            return _empty_solution()
+        st, s = self.state, self.surface
+        nodes, w, pt, ct, cg = ck.gather_rows(cand, st.points, st.gap, st.close_t, s.edges, s.triangles,
+                                              st.edge_s, st.face_b, self.vertex_nodes, self.weights)
+        frames, levers, W, b = ck.assemble_contact(
+            nodes, w, pt, ct, cg, centre, axis, self.scope.radius_m, self._local, self.compliance, v_nodes,
+            v_scope, w_scope, 1.0 / mass_eff, 1.0 / inertia_eff, dt, self._slot)
         lam = np.ascontiguousarray(self._warm[cand].ravel())
-        sweeps = kern.pgs_friction(W, b, self.mu, lam, PGS_MAX_SWEEPS,
-                                   PGS_TOLERANCE)
+        sweeps = ck.pgs_friction(W, b, self.mu, lam, PGS_MAX_SWEEPS, PGS_TOLERANCE)
         forces = lam.reshape(k, 3)
         self._warm[:] = 0.0
         self._warm[cand] = forces
-        return ContactSolution(cand, frames, levers, forces, sweeps)
+        return ContactSolution(cand, nodes, w, ct, frames, levers, forces, sweeps)
 
     def nodal_forces(self, sol: ContactSolution) -> np.ndarray:
         """Contact forces on the tissue nodes (N, 3)."""
         f = np.zeros_like(self.fem.rest)
-        if len(sol.vertices):
+        if len(sol.features):
             fv = np.einsum("ka,kar->kr", sol.forces, sol.frames)
-            contrib = self.weights[sol.vertices][:, :, None] * fv[:, None, :]
-            np.add.at(f, self.vertex_nodes[sol.vertices].ravel(), contrib.reshape(-1, 3))
+            contrib = sol.weights[:, :, None] * fv[:, None, :]
+            np.add.at(f, sol.nodes.ravel(), contrib.reshape(-1, 3))
         return f

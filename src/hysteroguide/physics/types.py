@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
-from typing import NamedTuple, Protocol, runtime_checkable
+from typing import Any, NamedTuple, Protocol, runtime_checkable
 
 import numpy as np
 
@@ -67,8 +67,12 @@ class StepResult(NamedTuple):
     force_n: np.ndarray  # (3,) force of the tissue on the scope, world frame
     tip_position: np.ndarray  # (3,) actual tip apex
     axis: np.ndarray  # (3,) actual axis
-    max_penetration_m: float  # deepest collision vertex inside the scope after the step
+    max_penetration_m: float  # deepest point of the collision surface inside the scope after the step
     n_contacts: int
+    tip_force_n: float = 0.0  # normal force on the tip hemisphere within 60° of the axis (failure criterion)
+    tissue_depth_m: float = 0.0  # deepest point of the scope's distal 10 mm inside the tissue volume
+    failure: Any = None  # the episode's TissueFailure once one has fired (backends without it: None)
+    min_volume_ratio: float = 1.0  # smallest V/V0 of the tetrahedra at an active contact (< 0: inverted)
 
 
 @runtime_checkable
