@@ -32,8 +32,12 @@ PHASES = {
     "solve' of 'SuperLU": "sparse back-substitutions (2 per step)",
     "assemble_contact": "contact rows + Delassus operator (numba)",
     "pgs_friction": "frictional contact solve, PGS (numba)",
-    "map_points": "collision mapping + gaps (numba)",
-    "capsule_gaps": "collision mapping + gaps (numba)",
+    "map_points": "collision mapping + feature detection (numba)",
+    "detect_features": "collision mapping + feature detection (numba)",
+    "select_candidates": "collision mapping + feature detection (numba)",
+    "gather_rows": "contact rows + Delassus operator (numba)",
+    "tissue_depths": "failure checks: volumetric backstop, V/V0 (numba)",
+    "min_volume_ratio": "failure checks: volumetric backstop, V/V0 (numba)",
 }
 
 
@@ -61,6 +65,27 @@ def measure(sim_cls: type, anatomy, runs: int) -> dict:
         "reached_cavity": bool(rec.reached_cavity),
         "steps": rec.steps,
     }
+
+
+def contact_rows(anatomy) -> dict:
+    """Candidate rows per step on the scripted insertion, by feature kind (vertex, edge, face)."""
+    from hysteroguide.physics import ScriptedInsertion
+
+    sim = FemTissueSim(anatomy)
+    path = ScriptedInsertion(anatomy)
+    sim.reset(path.initial_pose())
+    nv, ne = sim.contact.surface.n_vertices, len(sim.contact.surface.edges)
+    kinds = []
+    for _ in range(int(path.duration_s / sim.dt)):
+        sim.step(path.pose(sim.time_s))
+        f = sim.last_contact.features
+        kinds.append(((f < nv).sum(), ((f >= nv) & (f < nv + ne)).sum(), (f >= nv + ne).sum()))
+    k = np.array(kinds)
+    touching = k.sum(1) > 0
+    return {"rows_per_step_mean": float(k.sum(1).mean()), "rows_per_step_max": int(k.sum(1).max()),
+            "vertex_edge_face_rows_mean": [float(v) for v in k.mean(0)],
+            "share_of_contact_steps_with_edge_or_face_rows": float((k[touching, 1:].sum(1) > 0).mean())
+            if touching.any() else 0.0}
 
 
 def profile_fem(anatomy) -> list[tuple[str, float]]:
@@ -118,6 +143,15 @@ def main() -> int:
         if "mujoco" in by:
             ratio = by["fem"]["steps_per_second"] / by["mujoco"]["steps_per_second"]
             print(f"speed-up of fem over mujoco at {size} tets: {ratio:.1f}x")
+    for size in sizes:
+        anatomy = build_anatomy(AnatomyParams(target_tetrahedra=size))
+        rows_info = contact_rows(anatomy)
+        next(r for r in rows if r["backend"] == "fem" and r["n_tetrahedra"] == anatomy.n_tetrahedra).update(rows_info)
+        v, e, f = rows_info["vertex_edge_face_rows_mean"]
+        print(f"fem contact at {anatomy.n_tetrahedra} tets: {rows_info['rows_per_step_mean']:.1f} candidate rows per "
+              f"step (max {rows_info['rows_per_step_max']}; vertex {v:.1f}, edge {e:.1f}, face {f:.1f}); "
+              f"{100 * rows_info['share_of_contact_steps_with_edge_or_face_rows']:.0f} % of contact steps have "
+              "edge or face rows")
     if not args.no_profile:
         anatomy = build_anatomy(AnatomyParams(target_tetrahedra=sizes[0]))
         print(f"\nwhere the FEM step goes at {anatomy.n_tetrahedra} tetrahedra (cProfile, ms per step):")

@@ -226,7 +226,8 @@ def test_as_dict_holds_every_metric_and_the_paper_metrics_are_lower_is_better():
 def fake_metrics(i: int, execution_time_s: float, success: bool) -> AttemptMetrics:
     return AttemptMetrics(max_force_N=1.0 + 0.1 * i, integral_force_Ns=5.0 * i, force_fft=100.0 * i**2,
                           force_band_power=0.01, execution_time_s=execution_time_s, time_from_first_contact_s=1.0,
-                          success=success, path_length_mm=40.0, smoothness=-2.0 - i, idle_time_s=0.5, n_steps=100 + i)
+                          success=success, tissue_failure=not success and i % 2 == 0, path_length_mm=40.0,
+                          smoothness=-2.0 - i, idle_time_s=0.5, n_steps=100 + i)
 
 
 def test_cohort_summary_matches_numpy_and_ignores_nans():
@@ -266,3 +267,13 @@ def test_cohort_summary_rejects_empty_and_incomplete_items():
     del incomplete["force_fft"]
     with pytest.raises(ValueError, match=r"items\[0\] lacks the metric\(s\) force_fft"):
         cohort_summary([incomplete])
+
+
+def test_paper_summary_counts_tissue_failures():
+    from hysteroguide.metrics.cohort import paper_summary
+
+    times = [9.0, float("nan"), 12.5, float("nan"), float("nan")]  # failures at i = 1, 3 (odd), 4 (even)
+    items = [fake_metrics(i, te, not math.isnan(te)) for i, te in enumerate(times)]
+    out = paper_summary(items)
+    assert out["tissue_failures"] == 1 and out["n_trials"] == 5
+    assert paper_summary([m.as_dict() for m in items])["tissue_failures"] == 1

@@ -13,7 +13,7 @@ from types import MappingProxyType
 
 import numpy as np
 
-from ..trajectory import Trajectory
+from ..trajectory import FAILURE_OUTCOMES, Trajectory
 from .force import force_magnitude, force_metrics
 from .motion import idle_time_s, movement_smoothness, path_length_mm
 
@@ -51,6 +51,7 @@ class AttemptMetrics:
     execution_time_s: float  # t_e: time_s[-1] − time_s[0] for a successful attempt, NaN otherwise (s)
     time_from_first_contact_s: float  # time_s[-1] − time of the first |F| > 0.01 N, NaN if never (s)
     success: bool
+    tissue_failure: bool  # the attempt ended in a perforation or a false passage
     path_length_mm: float  # length of the tip's path (mm)
     smoothness: float  # SPARC of the tip speed (dimensionless, ≤ 0; more negative is less smooth)
     idle_time_s: float  # time with tip speed below 1 mm/s (s)
@@ -72,6 +73,7 @@ def attempt_metrics(trajectory: Trajectory) -> AttemptMetrics:
         execution_time_s=end - float(t[0]) if trajectory.success else float("nan"),
         time_from_first_contact_s=end - float(t[touching[0]]) if len(touching) else float("nan"),
         success=bool(trajectory.success),
+        tissue_failure=trajectory.outcome in FAILURE_OUTCOMES,
         path_length_mm=path_length_mm(t, trajectory.tip_m),
         smoothness=movement_smoothness(t, trajectory.tip_m),
         idle_time_s=idle_time_s(t, trajectory.tip_m),

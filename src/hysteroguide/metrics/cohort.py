@@ -70,7 +70,8 @@ def cohort_summary(items: Sequence[AttemptMetrics | Mapping[str, object]]) -> di
 
 
 def paper_summary(items: Sequence[AttemptMetrics | Mapping[str, object]]) -> dict[str, object]:
-    """The paper's four metrics as {name: {median, sd, iqr, q25, q75, n}}, plus ``success_rate`` and ``n_trials``."""
+    """The paper's four metrics as {name: {median, sd, iqr, q25, q75, n}}, plus ``success_rate``, ``n_trials``
+    and ``tissue_failures`` (attempts that ended in a perforation or a false passage)."""
     from .attempt import PAPER_METRICS
 
     summary = cohort_summary(items)
@@ -79,4 +80,6 @@ def paper_summary(items: Sequence[AttemptMetrics | Mapping[str, object]]) -> dic
                               for k in PAPER_METRICS}
     out["success_rate"] = summary["success_rate"].mean
     out["n_trials"] = len(items)
+    out["tissue_failures"] = sum(bool(_as_mapping(item, i).get("tissue_failure", False))
+                                 for i, item in enumerate(items))
     return out

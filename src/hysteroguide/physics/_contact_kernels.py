@@ -11,12 +11,12 @@ from __future__ import annotations
 import numpy as np
 from numba import njit
 
-_CACHE = True
+_CACHE = True  # error_model="numpy": a non-finite state gives NaN gaps (reported as instability), not ZeroDivisionError
 FAR = 1e30  # the gap of a feature that was culled
 _EPS = 1e-9  # a closest point closer than this (in edge or barycentric parameter) to a boundary belongs to it
 
 
-@njit(cache=_CACHE, fastmath=True)
+@njit(cache=_CACHE, fastmath=True, error_model="numpy")
 def capsule_gaps(points, centre, axis, length, radius, gap, closest_t):
     """Signed gap of each point to the capsule (hemisphere centre ``centre``, shaft along -axis)."""
     for i in range(points.shape[0]):
@@ -35,7 +35,7 @@ def capsule_gaps(points, centre, axis, length, radius, gap, closest_t):
         closest_t[i] = t
 
 
-@njit(cache=_CACHE, fastmath=True)
+@njit(cache=_CACHE, fastmath=True, error_model="numpy")
 def _axis_edge(centre, axis, length, p, q):
     """Closest points of the axis segment and the edge p->q: (t along the axis in m, s in [0, 1] on the edge)."""
     d1x, d1y, d1z = -length * axis[0], -length * axis[1], -length * axis[2]
@@ -60,7 +60,7 @@ def _axis_edge(centre, axis, length, p, q):
     return u * length, s
 
 
-@njit(cache=_CACHE, fastmath=True)
+@njit(cache=_CACHE, fastmath=True, error_model="numpy")
 def _closest_on_triangle(px, py, pz, a, b, c):
     """Barycentric (wa, wb, wc) of the point of triangle abc closest to p (Ericson §5.1.5)."""
     abx, aby, abz = b[0] - a[0], b[1] - a[1], b[2] - a[2]
@@ -98,7 +98,7 @@ def _closest_on_triangle(px, py, pz, a, b, c):
     return 1.0 - v - w, v, w
 
 
-@njit(cache=_CACHE, fastmath=True)
+@njit(cache=_CACHE, fastmath=True, error_model="numpy")
 def _segment_crosses(ox, oy, oz, dx, dy, dz, a, b, c):
     """Whether the segment o + u d, u in [0, 1], crosses triangle abc (Möller–Trumbore)."""
     e1x, e1y, e1z = b[0] - a[0], b[1] - a[1], b[2] - a[2]
@@ -120,7 +120,7 @@ def _segment_crosses(ox, oy, oz, dx, dy, dz, a, b, c):
     return 0.0 <= w <= 1.0
 
 
-@njit(cache=_CACHE, fastmath=True)
+@njit(cache=_CACHE, fastmath=True, error_model="numpy")
 def detect_features(points, edges, tris, tau_e, tau_f, reach_e, reach_f, centre, axis, length, radius, cull, gap,
                     close_t, edge_s, face_b):
     """Gaps of every feature of the collision surface to the capsule; returns how many triangles the scope
@@ -186,7 +186,7 @@ def detect_features(points, edges, tris, tau_e, tau_f, reach_e, reach_f, centre,
     return crossings
 
 
-@njit(cache=_CACHE)
+@njit(cache=_CACHE, error_model="numpy")
 def select_candidates(gap, close_t, vel, edges, tris, axis, v, w, base_margin, dt):
     """Features whose gap is below base_margin + 2 dt |v + w x r - v_tissue|, r the closest axis point from
     the tip centre and v_tissue the velocity of the feature's vertices (the largest relative speed over them):
@@ -220,7 +220,7 @@ def select_candidates(gap, close_t, vel, edges, tris, axis, v, w, base_margin, d
     return out[:k]
 
 
-@njit(cache=_CACHE, fastmath=True)
+@njit(cache=_CACHE, fastmath=True, error_model="numpy")
 def min_volume_ratio(x, tets, rest_volume, node_flag):
     """Smallest V/V0 over the tetrahedra with a flagged node (1.0 when none is flagged); V signed, so an
     inverted element gives a negative ratio."""
@@ -237,7 +237,7 @@ def min_volume_ratio(x, tets, rest_volume, node_flag):
     return best
 
 
-@njit(cache=_CACHE, fastmath=True)
+@njit(cache=_CACHE, fastmath=True, error_model="numpy")
 def gather_rows(cand, points, gap, close_t, edges, tris, edge_s, face_b, vertex_nodes, weights):
     """For each candidate feature: its surface point, axis parameter, gap, and up to 12 (node, weight) pairs
     (a vertex: the 4 of its tetrahedron; an edge: 2 x 4; a face: 3 x 4; unused slots have weight 0)."""
@@ -277,7 +277,7 @@ def gather_rows(cand, points, gap, close_t, edges, tris, edge_s, face_b, vertex_
     return nodes, w, pt, ct, cg
 
 
-@njit(cache=_CACHE, fastmath=True)
+@njit(cache=_CACHE, fastmath=True, error_model="numpy")
 def assemble_contact(cnodes, cw, cpoint, ct, cgap, centre, axis, radius, local, C, v_nodes, v_scope, w_scope,
                      inv_mass, inv_inertia, dt, slot):
     """Rows of the contact problem u = W lam + b for the candidate features (from :func:`gather_rows`).
@@ -401,7 +401,7 @@ def assemble_contact(cnodes, cw, cpoint, ct, cgap, centre, axis, radius, local, 
     return frames, levers, W, b
 
 
-@njit(cache=_CACHE, fastmath=True)
+@njit(cache=_CACHE, fastmath=True, error_model="numpy")
 def tissue_depths(x, tets, faces, samples, out):
     """Depth of each sample point inside the deformed tissue volume (0 outside): if a tetrahedron contains
     it, the distance to the nearest boundary face of the mechanical mesh, else 0. Inverted tetrahedra count too:
@@ -449,7 +449,7 @@ def tissue_depths(x, tets, faces, samples, out):
         out[i] = np.sqrt(best)
 
 
-@njit(cache=_CACHE, fastmath=True)
+@njit(cache=_CACHE, fastmath=True, error_model="numpy")
 def pgs_friction(W, b, mu, lam, max_sweeps, tol):
     """Projected block Gauss-Seidel on u = W lam + b: u_n >= 0 ⊥ lam_n >= 0, |lam_t| <= mu lam_n.
 

@@ -78,6 +78,7 @@ class InsertionRecord:
     reached_cavity: bool
     finite: bool
     wall_time_s: float
+    failure: dict | None = None  # the tissue-failure event, if the backend reported one (FEM)
 
     @property
     def steps(self) -> int:
@@ -104,6 +105,7 @@ class InsertionRecord:
             "wall_time_s": float(self.wall_time_s),
             "steps_per_second": float(self.steps_per_second),
             "finite": bool(self.finite),
+            "failure": self.failure["kind"] if self.failure else None,
         }
 
     def arrays(self) -> dict[str, np.ndarray]:
@@ -135,7 +137,7 @@ def run_insertion(
     if max_steps is not None:
         total = min(total, max_steps)
     rows: dict[str, list] = {k: [] for k in ("t", "ct", "ca", "tip", "ax", "f", "pen", "nc")}
-    reached, finite = False, True
+    reached, finite, failure = False, True, None
     start = time.perf_counter()
     for k in range(total):
         cmd = script.pose((k + 1) * sim.dt)
@@ -154,6 +156,8 @@ def run_insertion(
         rows["nc"].append(res.n_contacts)
         if progress is not None:
             progress(k + 1, total)
+        if res.failure is not None and failure is None:
+            failure = res.failure.to_dict()
         if tip_reached_cavity(sim.anatomy, res.tip_position):
             reached = True
             if stop_at_cavity:
@@ -175,4 +179,5 @@ def run_insertion(
         reached_cavity=reached,
         finite=finite,
         wall_time_s=wall,
+        failure=failure,
     )

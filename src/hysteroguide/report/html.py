@@ -98,6 +98,8 @@ def render_report(results: dict[str, Any], figures: dict[str, Path], info: dict[
 <div class="cards">
 <div class="card"><b>{sa}/{na}</b><span>agent successes (paper: 49/50)</span></div>
 <div class="card"><b>{se}/{ne}</b><span>expert-cohort successes</span></div>
+<div class="card"><b>{a.get("tissue_failures", 0)} / {e.get("tissue_failures", 0)}</b><span>perforations and false
+passages: agent / experts</span></div>
 <div class="card"><b>{wins} / 4</b><span>metrics on which the agent is better (paper: 3/4)</span></div>
 <div class="card"><b>{_fmt(a['execution_time_s']['median'])} s</b><span>agent median execution time
 (experts {_fmt(e['execution_time_s']['median'])} s)</span></div>
