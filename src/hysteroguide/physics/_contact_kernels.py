@@ -127,10 +127,11 @@ def detect_features(points, edges, tris, tau_e, tau_f, reach_e, reach_f, centre,
     axis (from the tip centre back) crosses.
 
     ``gap`` and ``close_t`` have one entry per feature (vertices, then edges, then faces): the gap (edges and
-    faces less their faceting tolerance) and the closest axis point (m behind the tip centre). An edge counts only where its closest point is interior
-    (else the vertex is the feature), a face only where the point of it closest to the tip centre is interior
-    and in front of the shaft (elsewhere the segment–triangle distance is reached on an edge or a vertex unless
-    the axis crosses the face). Features farther than ``cull`` beyond what their vertices' gaps allow get FAR.
+    faces less their faceting tolerance) and the closest axis point (m behind the tip centre). An edge counts
+    only where its closest point is interior (else the vertex is the feature), a face only where the point of it
+    closest to the tip centre is interior and in front of the shaft (elsewhere the segment–triangle distance is
+    reached on an edge or a vertex unless the axis crosses the face). Features farther than ``cull`` beyond what
+    their vertices' gaps allow get FAR.
     """
     nv = points.shape[0]
     ne = edges.shape[0]
