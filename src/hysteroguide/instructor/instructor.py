@@ -1,0 +1,170 @@
+"""`Instructor`: live guidance from a trained agent and the expert cohort, one call per env step (30 Hz).
+
+``Instructor.step(obs, info, action)`` is a function of the env state (the paper observation and ``info``), the
+person's executed action and the attempt so far (kept inside the instructor, reset with :meth:`reset`). It
+never drives: the person's action is what the env executes. It returns a frozen :class:`Guidance`:
+
+- **force zone** green / amber / red / stop with hysteresis (:class:`~.cues.ForceZone`); green ends at the
+  expert cohort's P90 of |F| at this canal depth (never above amber's 3 N);
+- **direction cue**: the direction of the agent's deterministic action (translation part, never its speed:
+  the agent moves at the action limit) in the endoscope frame, as an image-plane arrow plus advance / hold /
+  withdraw, shown under bandwidth feedback (§4.2);
+- at most one **message** with the rule that fired it (:class:`~.cues.MessageBoard`);
+- the **per-step score** 0-100 (§4.4): for each step feature the person's percentile against the experts in
+  the same depth bin; the exceedance above P90 scaled to [0, 1]; 100 (1 - the largest), averaged over 0.2 s,
+  naming the feature that lowered it.
+
+Departures from ``shared/reference/instructor-evidence.md`` §4, and why:
+- the direction cue uses the translation part of the action only; the pitch/yaw part changes where the scope
+  points, which the image-plane arrow of the translation already shows while the tip is in the canal;
+- the critic's opinion is not part of this release: it is shown only after the validation tests of §4.4,
+  which need the simulated novice cohort (not built yet). ``Guidance`` has no critic field rather than a
+  placeholder.
+"""
+
+from __future__ import annotations
+
+from collections import deque
+from collections.abc import Callable
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from ..anatomy import Anatomy
+from ..envs.cervical_passage import CM, axis_from_angles
+from ..envs.config import EnvConfig
+from ..metrics.motion import IDLE_SPEED_THRESHOLD_M_S
+from ..physics import PHYSICS_DT_S
+from .config import CUE_SETS, InstructorConfig
+from .cues import DirectionCue, DirectionFilter, ForceZone, Message, MessageBoard
+from .reference import FEATURES, ExpertReference, step_features
+
+
+@dataclass(frozen=True)
+class Guidance:
+    time_s: float
+    cues: str  # the cue set of this trial (see FadingSchedule): what the page should show
+    force_n: float
+    zone: str  # green / amber / red / stop
+    green_max_n: float  # where green ends at this depth (the experts' P90)
+    show_zone: bool
+    direction: DirectionCue
+    show_direction: bool
+    message: Message | None  # the message on screen (None: none)
+    message_new: bool  # it appeared at this step
+    show_message: bool
+    score: float  # 0-100, averaged over the score window
+    score_band: str  # green / amber / red
+    score_cause: str | None  # the feature that lowered the score most (None when in the green band)
+    depth_mm: float
+    features: dict[str, float] = field(default_factory=dict)
+    percentiles: dict[str, float] = field(default_factory=dict)  # each feature's expert percentile, this step
+
+
+class Instructor:
+    """Guidance for one trainee attempt at a time; call :meth:`reset` at the start of every attempt."""
+
+    def __init__(self, policy: Callable[[np.ndarray], np.ndarray], reference: ExpertReference, anatomy: Anatomy,
+                 config: InstructorConfig | None = None, env_config: EnvConfig | None = None) -> None:
+        self.policy = policy
+        self.reference = reference
+        self.anatomy = anatomy
+        self.config = config or InstructorConfig()
+        self.env_config = env_config or EnvConfig()
+        self.dt = PHYSICS_DT_S * self.env_config.frame_skip
+        self._step_m = self.env_config.max_translation_mm_s * 1e-3 * self.dt
+        self.internal_os_mm = anatomy.geometry.canal_length_m * 1e3
+        self.zone = ForceZone(self.config)
+        self.direction = DirectionFilter(self.config)
+        self.board = MessageBoard(self.config)
+        self.reset()
+
+    def reset(self, cues: str = "all") -> None:
+        if cues not in CUE_SETS:
+            raise ValueError(f"cues={cues!r} must be one of {', '.join(CUE_SETS)}")
+        self.cues = cues
+        self.zone.reset()
+        self.direction.reset()
+        self.board.reset()
+        n = max(1, round(self.config.score_window_s / self.dt))
+        self._exceed: deque[dict[str, float]] = deque(maxlen=n)
+        self._prev_tip: np.ndarray | None = None
+        self._prev_force: float | None = None
+        self._prev_zone = "green"
+        self._idle_since: float | None = None
+        self._paused_at_os = False
+        self._told_pause = False
+
+    # --- the rules ---------------------------------------------------------------------------------------------
+    def _rules(self, t: float, f: dict[str, float], zone: str, cue: DirectionCue) -> list[tuple[str, str]]:
+        c, ref = self.config, self.reference
+        depth, fired = f["depth_mm"], []
+        if zone == "stop":
+            fired.append(("stop_withdraw", f"|F| = {f['force_n']:.1f} N >= {c.red_max_n:g} N (stop)"))
+        elif zone == "red" and t - self.zone.entered_at >= c.stop_red_s - 1e-9:
+            fired.append(("stop_withdraw", f"in red for {t - self.zone.entered_at:.1f} s >= {c.stop_red_s:g} s"))
+        if zone == "red" and self._prev_zone not in ("red", "stop"):
+            fired.append(("ease_off", f"|F| = {f['force_n']:.1f} N entered red (>= {c.amber_max_n:g} N)"))
+        p_fast = ref.quantile("speed_mm_s", depth, c.slow_speed_percentile)
+        near_os = abs(depth - self.internal_os_mm) <= c.os_window_mm
+        if f["speed_mm_s"] > p_fast and f["force_rate_n_s"] > 0:
+            fired.append(("slow_down", f"tip speed {f['speed_mm_s']:.1f} mm/s > experts' P{c.slow_speed_percentile:g} "
+                                       f"{p_fast:.1f} mm/s here while the force rises"))
+        elif near_os:
+            p_os = ref.quantile("speed_mm_s", depth, c.slow_os_percentile)
+            if f["speed_mm_s"] > p_os:
+                fired.append(("slow_down", f"tip speed {f['speed_mm_s']:.1f} mm/s > experts' "
+                                           f"P{c.slow_os_percentile:g} {p_os:.1f} mm/s at the internal os"))
+        idle_s = 0.0 if self._idle_since is None else t - self._idle_since
+        if depth >= self.internal_os_mm - c.os_window_mm and idle_s >= c.pause_min_s:
+            self._paused_at_os = True
+        if (not self._paused_at_os and not self._told_pause
+                and self.internal_os_mm - 1.0 <= depth <= self.internal_os_mm + 1.0):
+            self._told_pause = True
+            fired.append(("pause_os", f"reached the internal os (depth {depth:.1f} mm) without a pause of "
+                                      f"{c.pause_min_s:g} s"))
+        if self._idle_since is not None and zone == "green" and cue.axial == "advance":
+            p_idle = ref.idle_quantile(depth, c.advance_idle_percentile)
+            if idle_s > p_idle:
+                fired.append(("advance", f"idle {idle_s:.1f} s > experts' P{c.advance_idle_percentile:g} "
+                                         f"{p_idle:.1f} s here, force low, the agent would advance"))
+        return fired
+
+    # --- one step ------------------------------------------------------------------------------------------------
+    def step(self, obs: np.ndarray, info: dict, action: np.ndarray) -> Guidance:
+        c, ref = self.config, self.reference
+        o = np.asarray(obs, dtype=np.float64).reshape(-1)
+        a = np.clip(np.asarray(action, dtype=np.float64).reshape(-1), -1.0, 1.0)
+        if o.shape != (12,) or a.shape != (5,):
+            raise ValueError(f"obs must have 12 values and action 5, got {o.shape} and {a.shape}")
+        t = float(info.get("time_s", 0.0))
+        tip = o[0:3] * CM
+        axis = axis_from_angles(o[4], o[5])
+        force = float(np.linalg.norm(o[9:12]))
+        f = step_features(self.anatomy, tip, axis, force, self._prev_tip, self._prev_force, self.dt)
+        self._prev_tip, self._prev_force = tip, force
+        depth = f["depth_mm"]
+        if f["speed_mm_s"] < IDLE_SPEED_THRESHOLD_M_S * 1e3:
+            self._idle_since = t if self._idle_since is None else self._idle_since
+        else:
+            self._idle_since = None
+        green_max = ref.quantile("force_n", depth, c.green_percentile)
+        zone = self.zone.update(t, force, green_max)
+        agent = np.asarray(self.policy(o.astype(np.float32)), dtype=np.float64).reshape(-1)
+        cue = self.direction.update(t, self.dt, agent[:3] * self._step_m, a[:3] * self._step_m, axis)
+        message, new = self.board.offer(t, self._rules(t, f, zone, cue))
+        self._prev_zone = zone
+        # the expert-band score
+        pct = {k: ref.percentile_of(k, depth, f[k]) for k in FEATURES}
+        tail = c.score_tail_percentile
+        self._exceed.append({k: max(0.0, p - tail) / (100.0 - tail) for k, p in pct.items()})
+        steps = [100.0 * (1.0 - max(e.values())) for e in self._exceed]
+        score = float(np.mean(steps))
+        band = "green" if score >= c.score_green_min else ("amber" if score >= c.score_amber_min else "red")
+        mean_exceed = {k: float(np.mean([e[k] for e in self._exceed])) for k in FEATURES}
+        cause = max(mean_exceed, key=mean_exceed.get) if band != "green" else None
+        shows = {"all": (True, True, True), "bandwidth": (True, True, True), "force_only": (True, False, False),
+                 "none": (False, False, False)}[self.cues]
+        show_dir = shows[1] and (cue.shown or (self.cues == "all" and float(np.linalg.norm(agent[:3])) > 1e-6))
+        return Guidance(t, self.cues, force, zone, float(min(green_max, c.amber_max_n)), shows[0], cue, show_dir,
+                        message, new, shows[2] and message is not None, score, band, cause, depth, f, pct)

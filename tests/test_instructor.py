@@ -1,0 +1,213 @@
+"""The virtual instructor's live cues: force zones, direction cue, messages, per-step score, fading."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from hysteroguide.envs.cervical_passage import CM, angles_from_axis
+from hysteroguide.instructor import ExpertReference, FadingSchedule, Instructor, InstructorConfig
+from hysteroguide.instructor.cues import ForceZone, MessageBoard, scope_frame
+from hysteroguide.instructor.reference import FEATURES, trajectory_features
+
+DT = 1 / 30
+
+
+def _reference(bins=40, bin_mm=2.0, lo=-10.0):
+    """Expert values per bin: force uniform on [0, 1] N, force rate on [-2, 2] N/s, speed on [0, 5] mm/s,
+    offset on [0, 1] mm, heading on [0, 10] deg; idle spells of 0.1-1 s."""
+    u = np.linspace(0.0, 1.0, 101)
+    scale = {"force_n": (0, 1), "force_rate_n_s": (-2, 2), "speed_mm_s": (0, 5), "offset_mm": (0, 1),
+             "heading_deg": (0, 10)}
+    values = {k: [np.sort(a + (b - a) * u) for _ in range(bins)] for k, (a, b) in scale.items()}
+    idle = [np.linspace(0.1, 1.0, 10) for _ in range(bins)]
+    return ExpertReference(bin_mm, lo + bin_mm * np.arange(bins + 1), values, idle, 25)
+
+
+def _obs(anatomy, s_mm, force_n=0.0, offset_mm=0.0):
+    """An observation with the tip on the centreline at arc length s (plus a lateral offset along +y)."""
+    s = np.array([s_mm * 1e-3])
+    tip = anatomy.geometry.point(s)[0] + np.array([0.0, offset_mm * 1e-3, 0.0])
+    pitch, yaw = angles_from_axis(anatomy.geometry.tangent(s)[0])
+    return np.concatenate([tip / CM, [0.0, pitch, yaw], np.zeros(3), [force_n, 0.0, 0.0]]).astype(np.float32)
+
+
+def _advance(obs, mm):
+    o = obs.copy()
+    o[0] += mm * 1e-3 / CM
+    return o
+
+
+def forward_policy(obs):
+    return np.array([1.0, 0, 0, 0, 0], dtype=np.float32)
+
+
+@pytest.fixture()
+def coach(default_anatomy):
+    return Instructor(forward_policy, _reference(), default_anatomy)
+
+
+def test_force_zones_and_hysteresis():
+    z = ForceZone(InstructorConfig())
+    green = 1.2
+    assert z.update(0.0, 1.0, green) == "green"
+    assert z.update(0.1, 1.2, green) == "amber"  # entered at once at the threshold
+    assert z.update(0.2, 3.0, green) == "red"
+    assert z.update(0.3, 5.0, green) == "stop"
+    assert z.update(0.4, 4.6, green) == "stop"  # above 90 % of 5 N: stays
+    assert z.update(0.5, 4.4, green) == "stop"  # below 4.5 N, but not yet for 0.3 s
+    assert z.update(0.7, 4.4, green) == "stop"
+    assert z.update(0.8, 4.4, green) == "red"  # 0.3 s below: one level down
+    assert z.update(0.9, 0.1, green) == "red"
+    assert z.update(1.2, 0.1, green) == "amber"
+    assert z.update(1.5, 0.1, green) == "amber"  # each level down needs its own 0.3 s
+    assert z.update(1.8, 0.1, green) == "green"
+
+
+def test_green_never_extends_past_amber(default_anatomy):
+    z = ForceZone(InstructorConfig())
+    assert z.thresholds(10.0) == (3.0, 3.0, 5.0)
+    assert z.update(0.0, 2.9, 10.0) == "green" and z.update(0.1, 3.0, 10.0) == "red"
+
+
+def test_message_board_priorities_and_rate_limit():
+    b = MessageBoard(InstructorConfig())
+    m, new = b.offer(0.0, [("slow_down", "r1")])
+    assert new and m.key == "slow_down" and m.rule == "r1"
+    m, new = b.offer(1.0, [("advance", "r2")])  # lower priority within 2 s: the first stays
+    assert not new and m.key == "slow_down"
+    m, new = b.offer(1.5, [("stop_withdraw", "r3"), ("advance", "r2")])  # safety replaces it at once
+    assert new and m.key == "stop_withdraw"
+    m, new = b.offer(4.0, [("advance", "r2")])  # after the interval
+    assert new and m.key == "advance"
+    for k in range(10):  # at most 5 times per trial
+        b.offer(10.0 + 2.0 * k, [("ease_off", "r")])
+    assert b.counts["ease_off"] == 5
+
+
+def test_scope_frame_is_the_image_frame_with_anterior_up():
+    R = scope_frame(np.array([1.0, 0.0, 0.0]))
+    np.testing.assert_allclose(R @ R.T, np.eye(3), atol=1e-12)
+    np.testing.assert_allclose(R[1], [0, 0, 1])  # up: anterior
+    np.testing.assert_allclose(R[0], [0, -1, 0])  # right of a view along +x with z up
+    assert np.linalg.det(R) == pytest.approx(-1.0)  # (right, up, viewing direction): screen-space handedness
+
+
+def test_calm_expert_like_steps_score_100_and_fire_nothing(coach, default_anatomy):
+    obs = _obs(default_anatomy, 5.0, force_n=0.3)
+    for k in range(40):  # 2 mm/s, 0.3 N: mid-cohort on every feature
+        g = coach.step(obs, {"time_s": k * DT}, np.array([0.07, 0, 0, 0, 0]))
+        obs = _advance(obs, 2.0 * DT)
+    assert g.zone == "green" and g.message is None
+    assert g.score == pytest.approx(100.0) and g.score_band == "green" and g.score_cause is None
+    assert not g.direction.shown
+
+
+def test_high_force_enters_red_says_ease_off_then_stop(coach, default_anatomy):
+    obs = _obs(default_anatomy, 5.0)
+    seen = []
+    for k, f in enumerate([0.2] * 5 + [3.5] * 40):
+        o = obs.copy()
+        o[9] = f
+        g = coach.step(o, {"time_s": k * DT}, np.zeros(5))
+        if g.message_new:
+            seen.append((g.message.key, round(g.time_s, 2)))
+    assert [k for k, _ in seen] == ["ease_off", "stop_withdraw"]
+    assert seen[1][1] - seen[0][1] == pytest.approx(1.0, abs=DT + 1e-9)  # after 1 s in red
+    assert g.zone == "red" and g.score_band == "red" and g.score_cause == "force_n"
+
+
+def test_stop_zone_fires_the_safety_message(coach, default_anatomy):
+    o = _obs(default_anatomy, 5.0, force_n=6.0)
+    g = coach.step(o, {"time_s": 0.0}, np.zeros(5))
+    assert g.zone == "stop" and g.message.key == "stop_withdraw" and "stop" in g.message.rule
+
+
+def test_fast_advance_with_rising_force_says_slow_down(coach, default_anatomy):
+    obs = _obs(default_anatomy, 4.0)
+    for k in range(6):  # 20 mm/s (experts: <= 5 mm/s) while the force rises
+        o = obs.copy()
+        o[9] = 0.1 + 0.05 * k
+        g = coach.step(o, {"time_s": k * DT}, np.array([0.7, 0, 0, 0, 0]))
+        obs = _advance(obs, 20.0 * DT)
+    assert g.message is not None and g.message.key == "slow_down" and "mm/s" in g.message.rule
+    assert g.score_cause == "speed_mm_s"
+
+
+def test_reaching_the_internal_os_without_a_pause(coach, default_anatomy):
+    L = default_anatomy.geometry.canal_length_m * 1e3
+    obs = _obs(default_anatomy, L - 1.5)
+    keys = []
+    for k in range(30):  # a steady 2 mm/s through the os, no pause
+        g = coach.step(obs, {"time_s": k * DT}, np.array([0.07, 0, 0, 0, 0]))
+        keys.append(g.message.key if g.message_new else None)
+        obs = _obs(default_anatomy, L - 1.5 + 2.0 * DT * (k + 1))
+    assert "pause_os" in keys and keys.count("pause_os") == 1
+
+
+def test_idle_at_low_force_says_you_can_advance(coach, default_anatomy):
+    obs = _obs(default_anatomy, 8.0, force_n=0.2)
+    keys = []
+    for k in range(60):  # 2 s still (experts' longest spell: 1 s)
+        g = coach.step(obs, {"time_s": k * DT}, np.zeros(5))
+        keys.append(g.message.key if g.message_new else None)
+    assert "advance" in keys and "idle" in g.message.rule
+
+
+def test_direction_cue_needs_a_sustained_error(coach, default_anatomy):
+    obs = _obs(default_anatomy, 6.0)
+    backwards = np.array([-0.5, 0, 0, 0, 0])
+    shown = []
+    for k in range(15):
+        g = coach.step(obs, {"time_s": k * DT}, backwards if k >= 3 else np.array([0.5, 0, 0, 0, 0]))
+        shown.append(g.direction.shown)
+    first = shown.index(True)
+    assert not any(shown[:3]) and (first - 3) * DT >= 0.3 - 1e-9  # 0.3 s off by more than 20 degrees
+    assert g.direction.axial == "advance" and g.direction.error_deg == pytest.approx(180.0, abs=1.0)
+
+
+def test_guidance_is_deterministic(default_anatomy):
+    rng = np.random.default_rng(3)
+    seq = [(_obs(default_anatomy, 3.0 + 0.1 * k, force_n=float(rng.uniform(0, 4))), rng.uniform(-1, 1, 5))
+           for k in range(40)]
+    runs = []
+    for _ in range(2):
+        c = Instructor(forward_policy, _reference(), default_anatomy)
+        runs.append([c.step(o, {"time_s": k * DT}, a) for k, (o, a) in enumerate(seq)])
+    assert runs[0] == runs[1]
+
+
+def test_fading_schedule():
+    f = FadingSchedule()
+    assert [f.cues_for_trial(n) for n in range(1, 9)] == ["all", "all", "none", "bandwidth", "force_only", "none",
+                                                          "force_only", "force_only"]
+    with pytest.raises(ValueError, match="cue set"):
+        FadingSchedule(stages=((1, "loud"),))
+
+
+def test_force_only_trials_hide_arrow_and_messages(default_anatomy):
+    c = Instructor(forward_policy, _reference(), default_anatomy)
+    c.reset(cues="force_only")
+    g = c.step(_obs(default_anatomy, 5.0, force_n=6.0), {"time_s": 0.0}, np.zeros(5))
+    assert g.show_zone and not g.show_direction and not g.show_message and g.message is not None
+    with pytest.raises(ValueError, match="cues"):
+        c.reset(cues="loud")
+
+
+def test_reference_from_trajectories_puts_a_cohort_trial_mid_band(small_anatomy, small_demos):
+    _, demos = small_demos
+    trajs = demos.trajectories()
+    ref = ExpertReference.from_trajectories(small_anatomy, trajs)
+    f = trajectory_features(small_anatomy, trajs[0])
+    assert set(FEATURES) <= set(f)
+    pct = [ref.percentile_of("force_n", d, x) for d, x in zip(f["depth_mm"], f["force_n"], strict=True)]
+    assert 20 < float(np.median(pct)) < 80
+    with pytest.raises(ValueError, match="at least one"):
+        ExpertReference.from_trajectories(small_anatomy, [])
+
+
+def test_instructor_config_is_validated():
+    with pytest.raises(ValueError, match="amber_max_n"):
+        InstructorConfig(amber_max_n=6.0)
+    with pytest.raises(ValueError, match="green_percentile"):
+        InstructorConfig(green_percentile=100.0)
