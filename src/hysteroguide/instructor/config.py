@@ -47,7 +47,8 @@ class InstructorConfig:
             if isinstance(v, bool) or not isinstance(v, int | float) or not math.isfinite(v) or v < 0:
                 raise ValueError(f"InstructorConfig.{f.name}={v!r} must be a finite number >= 0")
         if not self.amber_max_n < self.red_max_n:
-            raise ValueError(f"InstructorConfig.amber_max_n={self.amber_max_n} must be below red_max_n={self.red_max_n}")
+            raise ValueError(f"InstructorConfig.amber_max_n={self.amber_max_n} must be below "
+                             f"red_max_n={self.red_max_n}")
         for name in ("green_percentile", "slow_speed_percentile", "slow_os_percentile", "advance_idle_percentile",
                      "score_tail_percentile"):
             if not 0 < getattr(self, name) < 100:
