@@ -1,0 +1,45 @@
+"""The ``hysteroguide`` command: thin wrappers that parse options and call the rooms of the package.
+
+Bad input (a parameter out of range, an unreadable file, a missing optional extra) prints one line on stderr
+and exits with code 2 before anything is written.
+
+One module per command group; this one builds ``app`` and registers the commands in the order ``--help`` shows
+them. Heavy modules (torch, gmsh, the physics) are imported inside the commands, so startup stays quick.
+"""
+
+from __future__ import annotations
+
+import typer
+
+from .. import __version__
+from . import anatomy, demos, evaluate, reproduce, simulate, train
+from ._common import console, fail, load_params
+
+app = typer.Typer(
+    add_completion=False,
+    no_args_is_help=True,
+    help="hysteroguide: simulate, learn and teach the passage of the cervical canal in office hysteroscopy.",
+)
+
+
+@app.command()
+def version() -> None:
+    """Print the package version."""
+    console.print(__version__)
+
+
+app.command("anatomy")(anatomy.anatomy_cmd)
+app.command()(simulate.simulate)
+app.command()(simulate.metrics)
+app.add_typer(demos.demos_app, name="demos")
+app.command()(train.train)
+app.command()(evaluate.play)
+app.command()(evaluate.evaluate)
+app.command()(reproduce.reproduce)
+
+
+def main() -> None:  # pragma: no cover - console entry point
+    app()
+
+
+__all__ = ["app", "fail", "load_params", "main"]

@@ -1,0 +1,5 @@
+"""``python -m hysteroguide.cli``."""
+
+from . import main
+
+main()

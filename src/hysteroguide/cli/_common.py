@@ -1,0 +1,76 @@
+"""What every command shares: the consoles, the common options, one-line errors (exit code 2), ``--set`` parsing,
+the output folder, meshing with a spinner and the progress bars."""
+
+from __future__ import annotations
+
+from pathlib import Path
+from typing import Annotated, NoReturn
+
+import typer
+from rich.console import Console
+from rich.progress import BarColumn, Progress, TextColumn, TimeElapsedColumn, TimeRemainingColumn
+
+from ..anatomy import AnatomyError, AnatomyParams
+
+console = Console()
+err = Console(stderr=True)
+
+AnatomyOpt = Annotated[
+    Path | None, typer.Option("--anatomy", help="TOML file with an [anatomy] table (see examples/).")
+]
+SetOpt = Annotated[
+    list[str] | None,
+    typer.Option("--set", help="Override one anatomy field, e.g. --set flexion_angle_deg=150 (repeatable)."),
+]
+OutOpt = Annotated[Path, typer.Option("--out", help="Output folder (created if missing).")]
+
+
+def fail(message: str) -> NoReturn:
+    err.print(f"[bold red]error:[/] {message}", highlight=False, soft_wrap=True)
+    raise typer.Exit(2)
+
+
+def load_params(anatomy: Path | None, overrides: list[str] | None) -> AnatomyParams:
+    try:
+        params = AnatomyParams.from_toml(anatomy) if anatomy is not None else AnatomyParams()
+        changes: dict[str, float | int] = {}
+        for item in overrides or []:
+            key, sep, raw = item.partition("=")
+            if not sep:
+                raise AnatomyError(f"--set {item!r} must look like field=value")
+            try:
+                value: float | int = int(raw) if raw.strip().lstrip("-").isdigit() else float(raw)
+            except ValueError:
+                raise AnatomyError(f"--set {key}={raw!r}: value must be a number") from None
+            changes[key.strip()] = value
+        return params.replace(**changes) if changes else params
+    except AnatomyError as exc:
+        fail(str(exc))
+
+
+def prepare_out(out: Path) -> Path:
+    if out.exists() and not out.is_dir():
+        fail(f"--out {out}: exists and is not a folder")
+    out.mkdir(parents=True, exist_ok=True)
+    return out
+
+
+def build(params: AnatomyParams):
+    """Mesh ``params`` (cached after the first time) under a spinner; a meshing failure is a one-line error."""
+    from ..anatomy import build_anatomy
+
+    with console.status("Meshing the anatomy with gmsh (cached after the first time)…"):
+        try:
+            return build_anatomy(params)
+        except RuntimeError as exc:
+            fail(f"meshing failed for these parameters: {exc}")
+
+
+def progress_bar() -> Progress:
+    return Progress(TextColumn("[bold]{task.description}"), BarColumn(), TextColumn("{task.completed}/{task.total}"),
+                    TimeElapsedColumn(), TimeRemainingColumn(), console=console, transient=False)
+
+
+def training_bar() -> Progress:
+    return Progress(TextColumn("[bold]{task.description}"), BarColumn(), TextColumn("{task.completed}/{task.total}"),
+                    TextColumn("{task.fields[stats]}"), TimeElapsedColumn(), TimeRemainingColumn(), console=console)

@@ -1,0 +1,115 @@
+"""``hysteroguide play`` and ``hysteroguide evaluate``: run a trained policy deterministically and report on it."""
+
+from __future__ import annotations
+
+from pathlib import Path
+from typing import Annotated
+
+import typer
+from rich.table import Table
+
+from ..anatomy import AnatomyError, AnatomyParams
+from ._common import AnatomyOpt, OutOpt, SetOpt, console, fail, load_params, progress_bar
+
+
+def play(
+    policy: Annotated[Path, typer.Option(help="A trained policy file (RUN_DIR/policy.pt).")],
+    episodes: Annotated[int, typer.Option(help="Episodes to run.")] = 10,
+    seed: Annotated[int, typer.Option(help="Evaluation seed (episode starts).")] = 0,
+    json_path: Annotated[Path | None, typer.Option("--json", help="Write the summary here.")] = None,
+    anatomy: AnatomyOpt = None,
+    set_: SetOpt = None,
+) -> None:
+    """Run a trained policy deterministically; print its success rate and the paper's four metrics."""
+    ev = _run_policy(policy, episodes, seed, anatomy, set_)
+    summary = ev.summary()
+    _print_attempts(f"Policy {policy}: median ± SD over {episodes} episodes", summary)
+    if json_path is not None:
+        from .._io import write_json
+
+        write_json(json_path, {"policy": str(policy), "seed": seed, **summary,
+                               "episodes": ev.episodes_table()})
+
+
+def evaluate(
+    policy: Annotated[Path, typer.Option(help="A trained policy file (RUN_DIR/policy.pt).")],
+    out: OutOpt,
+    episodes: Annotated[int, typer.Option(help="Evaluation episodes (the paper: 50).")] = 50,
+    seed: Annotated[int, typer.Option(help="Evaluation seed (episode starts).")] = 0,
+    experts: Annotated[Path | None, typer.Option(help="Expert dataset to compare with ('demos generate --out').")]
+    = None,
+    json_path: Annotated[Path | None, typer.Option("--json", help="Also write the summary here.")] = None,
+    anatomy: AnatomyOpt = None,
+    set_: SetOpt = None,
+) -> None:
+    """Run a policy deterministically, keep every Trajectory, write per-episode and summary metrics."""
+    if out.exists() and (not out.is_dir() or any(out.iterdir())):
+        fail(f"--out {out}: already holds files; choose a new folder (nothing was changed)")
+    expert_metrics = None
+    if experts is not None:
+        from ..datasets import DatasetError, load_demos
+        from ..metrics import attempt_metrics
+
+        try:
+            expert_metrics = [attempt_metrics(t) for t in load_demos(experts).trajectories()]
+        except DatasetError as exc:
+            fail(str(exc))
+    from ..evaluation import compare_cohorts
+
+    ev = _run_policy(policy, episodes, seed, anatomy, set_)
+    ev.save(out)
+    summary = {"policy": str(policy), "seed": seed, **ev.summary()}
+    _print_attempts(f"Policy {policy}: median ± SD over {episodes} episodes", summary)
+    if expert_metrics is not None:
+        summary["comparison"] = compare_cohorts(ev.metrics, expert_metrics)
+        c = summary["comparison"]
+        console.print(f"better than the expert cohort on {c['wins']} of 4 metrics: "
+                      + ", ".join(f"{k} → {v['better']} (p = {v['p_value']:.2g})" for k, v in c["comparison"].items()))
+    from .._io import write_json
+
+    write_json(out / "summary.json", summary)
+    if json_path is not None:
+        write_json(json_path, summary)
+    console.print(f"wrote {episodes} trajectories, episodes.json and summary.json to {out}/")
+
+
+def _load_policy_env(policy: Path, params: AnatomyParams | None):
+    from ..agents import PolicyError, load_policy
+    from ..envs.settings import env_from_settings
+
+    try:
+        pol = load_policy(policy)
+        settings = dict(pol.env_settings)
+        if params is not None:
+            settings["anatomy"] = params.to_dict()
+        env = env_from_settings(settings)
+        pol.check_env(env)
+    except (PolicyError, AnatomyError, TypeError, ValueError) as exc:
+        fail(str(exc))
+    return pol, env
+
+
+def _run_policy(policy: Path, episodes: int, seed: int, anatomy: Path | None, set_: list[str] | None):
+    """Load ``policy`` (and its env, or the given anatomy) and run it deterministically with a progress bar."""
+    import torch
+
+    from ..evaluation import evaluate_policy
+
+    torch.set_num_threads(1)
+    if not 1 <= episodes <= 10_000:
+        fail(f"--episodes {episodes} must be in [1, 10000]")
+    params = load_params(anatomy, set_) if (anatomy is not None or set_) else None
+    pol, env = _load_policy_env(policy, params)
+    with progress_bar() as bar:
+        task = bar.add_task("episodes", total=episodes)
+        return evaluate_policy(pol, env, episodes, seed=seed,
+                               progress=lambda i, o: bar.update(task, completed=i, description=o.outcome))
+
+
+def _print_attempts(title: str, summary: dict) -> None:
+    names = {"max_force_N": "F_max (N)", "execution_time_s": "t_e (s)", "integral_force_Ns": "F_i (N·s)",
+             "force_fft": "F_FFT"}
+    table = Table("episodes", "success", *names.values(), title=title)
+    table.add_row(str(summary["n_trials"]), f"{100 * summary['success_rate']:.0f} %",
+                  *(f"{summary[k]['median']:.2f} ± {summary[k]['sd']:.2f}" for k in names))
+    console.print(table)

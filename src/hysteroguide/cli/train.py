@@ -1,0 +1,128 @@
+"""``hysteroguide train``: a SAC agent on the cervical passage, pretrained on expert demos."""
+
+from __future__ import annotations
+
+from pathlib import Path
+from typing import Annotated
+
+import typer
+
+from ..anatomy import AnatomyParams
+from ._common import AnatomyOpt, OutOpt, SetOpt, build, console, fail, load_params, progress_bar, training_bar
+
+
+def train(
+    out: OutOpt,
+    preset: Annotated[str, typer.Option(help="Learning process: paper (the seed paper's) or fast (modern).")] = "fast",
+    episodes: Annotated[int | None, typer.Option(help="Training episodes (default: the preset's).")] = None,
+    seed: Annotated[int, typer.Option(help="Run seed (weights, exploration, episode starts).")] = 0,
+    demos: Annotated[Path | None, typer.Option(help="Demo dataset folder ('demos generate --out'); default: the "
+                                                    "synthetic cohort, generated once and cached.")] = None,
+    resume: Annotated[bool, typer.Option("--resume", help="Continue the run in --out from its checkpoint.")] = False,
+    config: Annotated[Path | None, typer.Option(help="TOML file with [sac] and [schedule] tables.")] = None,
+    option: Annotated[list[str] | None, typer.Option("--option", help="Override one setting, e.g. --option "
+                                                    "schedule.eval_every=10 (repeatable).")] = None,
+    anatomy: AnatomyOpt = None,
+    set_: SetOpt = None,
+) -> None:
+    """Train a SAC agent on the cervical passage (pretraining on expert demos, then its own episodes)."""
+    import torch
+
+    from ..agents import ConfigError, Trainer, TrainingError, config_from_toml, load_checkpoint
+    from ..agents import preset as get_preset
+    from ..agents.config import config_from_dict
+
+    torch.set_num_threads(1)
+    try:
+        if resume:
+            from ..agents.trainer import CHECKPOINT_FILE
+
+            try:
+                cfg = config_from_dict(load_checkpoint(out / CHECKPOINT_FILE)["config"])
+            except TrainingError as exc:
+                fail(str(exc))
+            if episodes is not None:
+                cfg = cfg.replace(**{"schedule.episodes": episodes})
+        else:
+            cfg = config_from_toml(config) if config is not None else get_preset(preset)
+            changes = {"schedule.seed": seed, **({"schedule.episodes": episodes} if episodes is not None else {})}
+            for item in option or []:
+                key, sep, raw = item.partition("=")
+                if not sep:
+                    raise ConfigError(f"--option {item!r} must look like section.field=value")
+                changes[key.strip()] = _parse_value(raw)
+            cfg = cfg.replace(**changes)
+    except ConfigError as exc:
+        fail(str(exc))
+    params = load_params(anatomy, set_)
+    if not resume and out.exists() and (not out.is_dir() or any(out.iterdir())):
+        fail(f"--out {out}: already holds files; pass --resume to continue that run or choose a new folder")
+    transitions, demos_root = _demos_for(demos, params) if cfg.schedule.uses_demos else (None, None)
+    build(params)
+    from ..envs.cervical_passage import CervicalPassageEnv
+
+    env = CervicalPassageEnv(params)
+    s = cfg.schedule
+    with training_bar() as bar:
+        pre = bar.add_task("pretraining on demos", total=s.pretrain_updates, stats="")
+        task = bar.add_task("episodes", total=s.episodes, stats="")
+
+        def on_episode(r: dict) -> None:
+            ev = f"  eval {100 * r['eval/success_rate']:.0f} %" if "eval/success_rate" in r else ""
+            bar.update(task, completed=r["episode"], stats=(
+                f"return {r['rollout/return']:7.1f}  success(20) {100 * r['rollout/success_rate_20']:3.0f} %  "
+                f"Fmax {r['rollout/max_force_N']:.2f} N  {r['rollout/outcome']}{ev}"))
+
+        try:
+            trainer = Trainer(cfg, out, env, demos=transitions, resume=resume,
+                              on_episode=on_episode, on_pretrain=lambda i, n: bar.update(pre, completed=i))
+        except TrainingError as exc:
+            bar.stop()
+            fail(str(exc))
+        bar.update(task, completed=trainer.episode)
+        if trainer.pretrained:
+            bar.update(pre, completed=s.pretrain_updates)
+        result = trainer.run()
+    from ..agents import read_metrics
+    from ..report.figures import reward_curve
+
+    reward_curve(read_metrics(out), out / "reward_curve.png", title=f"SAC ({cfg.preset} preset): episode reward")
+    if result.stopped_early:
+        console.print(f"stopped after {result.episodes} episodes: {s.stop_after_perfect_evals} evaluations in a row "
+                      f"succeeded on every start")
+    console.print(f"{result.episodes} episodes, {result.env_steps} env steps, {result.updates} updates in "
+                  f"{result.elapsed_s / 60:.1f} min; success over the last {min(20, result.episodes)} episodes "
+                  f"{100 * result.success_rate_last:.0f} %")
+    if demos_root is not None:
+        console.print(f"demos: {demos_root}")
+    console.print(f"wrote {out}/policy.pt, metrics.jsonl, reward_curve.png, tensorboard/, checkpoint.pt")
+
+
+def _demos_for(demos: Path | None, params: AnatomyParams):
+    """Transitions of ``--demos DIR``, or of the default cohort (generated once into the cache, with progress)."""
+    from ..datasets import DatasetError, load_demos
+
+    if demos is None:
+        from ..experts.generate import default_demos, default_demos_root
+
+        root = default_demos_root(params)
+        if not root.exists():
+            console.print(f"No --demos given: generating the default expert cohort once into {root} …")
+            build(params)
+            with progress_bar() as bar:
+                task = bar.add_task("expert trials", total=25)
+                root = default_demos(params, progress=lambda ep: bar.update(task, advance=1))
+        demos = root
+    try:
+        return load_demos(demos).transitions(), demos
+    except DatasetError as exc:
+        fail(str(exc))
+
+
+def _parse_value(raw: str):
+    import tomllib
+
+    try:
+        return tomllib.loads(f"v = {raw}")["v"]
+    except tomllib.TOMLDecodeError:
+        return raw.strip()
