@@ -6,7 +6,7 @@ import numpy as np
 import pytest
 
 from hysteroguide.envs.cervical_passage import CM, angles_from_axis
-from hysteroguide.instructor import ExpertReference, FadingSchedule, Instructor, InstructorConfig
+from hysteroguide.instructor import ExpertCohort, ExpertReference, FadingSchedule, Instructor, InstructorConfig
 from hysteroguide.instructor.cues import ForceZone, MessageBoard, scope_frame
 from hysteroguide.instructor.reference import FEATURES, trajectory_features
 
@@ -22,6 +22,10 @@ def _reference(bins=40, bin_mm=2.0, lo=-10.0):
     values = {k: [np.sort(a + (b - a) * u) for _ in range(bins)] for k, (a, b) in scale.items()}
     idle = [np.linspace(0.1, 1.0, 10) for _ in range(bins)]
     return ExpertReference(bin_mm, lo + bin_mm * np.arange(bins + 1), values, idle, 25)
+
+
+def _cohort(anatomy):
+    return ExpertCohort(anatomy, (), (), _reference())
 
 
 def _obs(anatomy, s_mm, force_n=0.0, offset_mm=0.0):
@@ -44,7 +48,7 @@ def forward_policy(obs):
 
 @pytest.fixture()
 def coach(default_anatomy):
-    return Instructor(forward_policy, _reference(), default_anatomy)
+    return Instructor(forward_policy, _cohort(default_anatomy))
 
 
 def test_force_zones_and_hysteresis():
@@ -67,6 +71,7 @@ def test_force_zones_and_hysteresis():
 def test_green_never_extends_past_amber(default_anatomy):
     z = ForceZone(InstructorConfig())
     assert z.thresholds(10.0) == (3.0, 3.0, 5.0)
+    assert z.thresholds(0.01) == (0.5, 3.0, 5.0)  # the floor: a light touch at the os is green
     assert z.update(0.0, 2.9, 10.0) == "green" and z.update(0.1, 3.0, 10.0) == "red"
 
 
@@ -172,7 +177,7 @@ def test_guidance_is_deterministic(default_anatomy):
            for k in range(40)]
     runs = []
     for _ in range(2):
-        c = Instructor(forward_policy, _reference(), default_anatomy)
+        c = Instructor(forward_policy, _cohort(default_anatomy))
         runs.append([c.step(o, {"time_s": k * DT}, a) for k, (o, a) in enumerate(seq)])
     assert runs[0] == runs[1]
 
@@ -186,7 +191,7 @@ def test_fading_schedule():
 
 
 def test_force_only_trials_hide_arrow_and_messages(default_anatomy):
-    c = Instructor(forward_policy, _reference(), default_anatomy)
+    c = Instructor(forward_policy, _cohort(default_anatomy))
     c.reset(cues="force_only")
     g = c.step(_obs(default_anatomy, 5.0, force_n=6.0), {"time_s": 0.0}, np.zeros(5))
     assert g.show_zone and not g.show_direction and not g.show_message and g.message is not None
@@ -211,3 +216,94 @@ def test_instructor_config_is_validated():
         InstructorConfig(amber_max_n=6.0)
     with pytest.raises(ValueError, match="green_percentile"):
         InstructorConfig(green_percentile=100.0)
+
+
+# --- assess -------------------------------------------------------------------------------------------------
+@pytest.fixture(scope="module")
+def small_cohort(small_anatomy, small_demos):
+    _, demos = small_demos
+    return ExpertCohort.from_trajectories(small_anatomy, demos.trajectories())
+
+
+def test_assess_a_cohort_trial_sits_in_the_middle(small_cohort):
+    from hysteroguide.instructor import assess
+
+    a = assess(small_cohort.trajectories[0], small_cohort)
+    assert a.success and a.outcome == "success"
+    for name in ("max_force_N", "integral_force_Ns", "execution_time_s"):
+        assert 0 <= a.metrics[name]["percentile"] <= 100 and a.metrics[name]["band"] in ("green", "amber")
+    assert sum(a.force_zones_s.values()) == pytest.approx(a.series["t_s"][-1] - a.series["t_s"][0] + 1 / 30,
+                                                          abs=0.05)
+    assert len(a.tips) >= 1 and a.expert_likeness is None and a.notes
+
+
+def test_assess_names_force_on_a_high_force_attempt(small_cohort):
+    import dataclasses
+
+    from hysteroguide.instructor import assess
+
+    traj = small_cohort.trajectories[1]
+    pushed = dataclasses.replace(traj, force_n=traj.force_n * 4.0 + np.array([2.0, 0.0, 0.0]))
+    a = assess(pushed, small_cohort)
+    assert a.metrics["max_force_N"]["band"] == "red" and a.metrics["max_force_N"]["percentile"] == 100.0
+    assert a.force_zones_s["red"] + a.force_zones_s["stop"] > 0 and a.red_events["count"] >= 1
+    assert a.worst_moments and a.worst_moments[0]["cause"] in ("force_n", "force_rate_n_s")
+    assert "force" in a.tips[0].lower() or "ease off" in a.tips[0].lower()
+
+
+def test_assess_refuses_another_anatomy(small_cohort, default_anatomy):
+    import dataclasses
+
+    from hysteroguide.instructor import CohortError, assess
+
+    traj = small_cohort.trajectories[0]
+    moved = default_anatomy.params.replace(flexion_angle_deg=150).to_dict()
+    other = dataclasses.replace(traj, metadata={**traj.metadata, "anatomy": moved})
+    with pytest.raises(CohortError, match="another anatomy"):
+        assess(other, small_cohort)
+
+
+def test_assess_command_writes_json_and_html(small_demos, tmp_path):
+    import json
+
+    from typer.testing import CliRunner
+
+    from hysteroguide.cli import app
+
+    root, demos = small_demos
+    traj = demos[0].trajectory_path
+    out = tmp_path / "a"
+    res = CliRunner().invoke(app, ["assess", str(traj), "--experts", str(root), "--out", str(out),
+                                   "--json", str(tmp_path / "a.json")])
+    assert res.exit_code == 0, res.output
+    data = json.loads((out / "assessment.json").read_text())
+    assert {"metrics", "force_zones_s", "worst_moments", "tips", "expert_likeness"} <= set(data)
+    assert set(data["metrics"]["max_force_N"]) >= {"value", "percentile", "band"}
+    page = (out / "assessment.html").read_text()
+    assert "<img" in page and "Metrics" in page
+    assert json.loads((tmp_path / "a.json").read_text())["outcome"] == data["outcome"]
+
+
+def test_assess_command_bad_input_exits_2_and_writes_nothing(small_demos, tmp_path):
+    import dataclasses
+
+    from typer.testing import CliRunner
+
+    from hysteroguide.cli import app
+    from hysteroguide.trajectory import Trajectory
+
+    root, demos = small_demos
+    traj = Trajectory.load(demos[0].trajectory_path)
+    other = dataclasses.replace(traj, metadata={**traj.metadata, "anatomy": {"flexion_angle_deg": 150.0}})
+    other_path = other.save(tmp_path / "other.npz")
+    cases = [
+        ([str(tmp_path / "missing.npz"), "--experts", str(root)], "file not found"),
+        ([str(other_path), "--experts", str(root)], "another anatomy"),
+        ([str(demos[0].trajectory_path), "--experts", str(tmp_path / "no-demos")], "--experts"),
+    ]
+    for i, (args, text) in enumerate(cases):
+        out = tmp_path / f"out{i}"
+        res = CliRunner().invoke(app, ["assess", *args, "--out", str(out)])
+        assert res.exit_code == 2, res.output
+        assert text in res.output and res.output.count("error:") == 1
+        assert not out.exists()

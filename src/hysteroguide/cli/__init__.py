@@ -12,7 +12,7 @@ from __future__ import annotations
 import typer
 
 from .. import __version__
-from . import anatomy, demos, evaluate, reproduce, simulate, train
+from . import anatomy, assess, demos, evaluate, reproduce, simulate, train
 from ._common import console, fail, load_params
 
 app = typer.Typer(
@@ -36,6 +36,7 @@ app.command()(train.train)
 app.command()(evaluate.play)
 app.command()(evaluate.evaluate)
 app.command()(reproduce.reproduce)
+app.command("assess")(assess.assess_cmd)
 
 
 def main() -> None:  # pragma: no cover - console entry point

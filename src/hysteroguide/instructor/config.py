@@ -15,7 +15,9 @@ from typing import Any
 @dataclass(frozen=True)
 class InstructorConfig:
     # --- force zones (instantaneous |F| on the scope, N), §4.3 ------------------------------------------------
-    green_percentile: float = 90.0  # green up to the expert cohort's P90 of |F| at this canal depth [E]
+    green_percentile: float = 90.0  # green up to the expert cohort's P90 of |F| at this canal depth [E]...
+    green_min_n: float = 0.5  # ...but never below 0.5 N: at the os the experts barely touch (P90 ~0.01 N), and a
+    # light touch there is no warning; 0.5 N is a third of the cohort's median F_max (1.46 N) [E]
     amber_max_n: float = 3.0  # amber up to 3 N: "target < 2-3 N for an expert-like passage" (clinical §4) [E]
     red_max_n: float = 5.0  # red 3-5 N (IUD insertion 1.5-6.5 N [S]); STOP at 5 N: "warn at about 5 N" [E]
     zone_release_fraction: float = 0.9  # leave a zone only below 90 % of its threshold... [E]

@@ -30,7 +30,7 @@ class ForceZone:
 
     def thresholds(self, green_max_n: float) -> tuple[float, float, float]:
         c = self.config
-        return (min(green_max_n, c.amber_max_n), c.amber_max_n, c.red_max_n)
+        return (min(max(green_max_n, c.green_min_n), c.amber_max_n), c.amber_max_n, c.red_max_n)
 
     def update(self, t: float, force_n: float, green_max_n: float) -> str:
         up = self.thresholds(green_max_n)  # force at or above up[k] means level >= k + 1

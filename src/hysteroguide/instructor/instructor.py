@@ -30,14 +30,23 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from ..anatomy import Anatomy
 from ..envs.cervical_passage import CM, axis_from_angles
 from ..envs.config import EnvConfig
 from ..metrics.motion import IDLE_SPEED_THRESHOLD_M_S
 from ..physics import PHYSICS_DT_S
+from .cohort import ExpertCohort
 from .config import CUE_SETS, InstructorConfig
 from .cues import DirectionCue, DirectionFilter, ForceZone, Message, MessageBoard
-from .reference import FEATURES, ExpertReference, step_features
+from .reference import FEATURES, step_features
+
+
+def window_score(exceed: list[dict[str, float]], config: InstructorConfig) -> tuple[float, str, str | None]:
+    """Score 0-100 of a window of steps' exceedances, its band, and the feature that lowered it most."""
+    score = float(np.mean([100.0 * (1.0 - max(e.values())) for e in exceed]))
+    band = "green" if score >= config.score_green_min else ("amber" if score >= config.score_amber_min else "red")
+    mean_exceed = {k: float(np.mean([e[k] for e in exceed])) for k in FEATURES}
+    cause = max(mean_exceed, key=mean_exceed.get) if band != "green" else None
+    return score, band, cause
 
 
 @dataclass(frozen=True)
@@ -64,16 +73,17 @@ class Guidance:
 class Instructor:
     """Guidance for one trainee attempt at a time; call :meth:`reset` at the start of every attempt."""
 
-    def __init__(self, policy: Callable[[np.ndarray], np.ndarray], reference: ExpertReference, anatomy: Anatomy,
+    def __init__(self, policy: Callable[[np.ndarray], np.ndarray], cohort: ExpertCohort,
                  config: InstructorConfig | None = None, env_config: EnvConfig | None = None) -> None:
         self.policy = policy
-        self.reference = reference
-        self.anatomy = anatomy
+        self.cohort = cohort
+        self.reference = cohort.reference
+        self.anatomy = cohort.anatomy
         self.config = config or InstructorConfig()
         self.env_config = env_config or EnvConfig()
         self.dt = PHYSICS_DT_S * self.env_config.frame_skip
         self._step_m = self.env_config.max_translation_mm_s * 1e-3 * self.dt
-        self.internal_os_mm = anatomy.geometry.canal_length_m * 1e3
+        self.internal_os_mm = self.anatomy.geometry.canal_length_m * 1e3
         self.zone = ForceZone(self.config)
         self.direction = DirectionFilter(self.config)
         self.board = MessageBoard(self.config)
@@ -156,15 +166,10 @@ class Instructor:
         self._prev_zone = zone
         # the expert-band score
         pct = {k: ref.percentile_of(k, depth, f[k]) for k in FEATURES}
-        tail = c.score_tail_percentile
-        self._exceed.append({k: max(0.0, p - tail) / (100.0 - tail) for k, p in pct.items()})
-        steps = [100.0 * (1.0 - max(e.values())) for e in self._exceed]
-        score = float(np.mean(steps))
-        band = "green" if score >= c.score_green_min else ("amber" if score >= c.score_amber_min else "red")
-        mean_exceed = {k: float(np.mean([e[k] for e in self._exceed])) for k in FEATURES}
-        cause = max(mean_exceed, key=mean_exceed.get) if band != "green" else None
+        self._exceed.append(ref.exceedances(depth, f, c.score_tail_percentile))
+        score, band, cause = window_score(list(self._exceed), c)
         shows = {"all": (True, True, True), "bandwidth": (True, True, True), "force_only": (True, False, False),
                  "none": (False, False, False)}[self.cues]
         show_dir = shows[1] and (cue.shown or (self.cues == "all" and float(np.linalg.norm(agent[:3])) > 1e-6))
-        return Guidance(t, self.cues, force, zone, float(min(green_max, c.amber_max_n)), shows[0], cue, show_dir,
+        return Guidance(t, self.cues, force, zone, self.zone.thresholds(green_max)[0], shows[0], cue, show_dir,
                         message, new, shows[2] and message is not None, score, band, cause, depth, f, pct)

@@ -137,6 +137,10 @@ class ExpertReference:
         x = self._samples(self.values[feature], self.bin_of(depth_mm), MIN_BIN_SAMPLES)
         return float(np.percentile(x, q)) if len(x) else float("nan")
 
+    def exceedances(self, depth_mm: float, values: dict[str, float], tail: float) -> dict[str, float]:
+        """Per feature, how far its expert percentile here lies above ``tail``, scaled to [0, 1] (§4.4)."""
+        return {k: max(0.0, self.percentile_of(k, depth_mm, values[k]) - tail) / (100.0 - tail) for k in FEATURES}
+
     def idle_quantile(self, depth_mm: float, q: float) -> float:
         """The experts' q-th percentile of idle-spell duration starting at this depth (s)."""
         x = self._samples(self.idle_s, self.bin_of(depth_mm), 5)

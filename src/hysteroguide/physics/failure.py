@@ -11,8 +11,13 @@ it silently. Here failure is a physical criterion with sourced thresholds, check
   dilation, Trials 2015), corpus 15 N (inserters at 12–14 N did not perforate fresh specimens, a metal sound at
   17.9 ± 7.6 N perforated all 16, Duncan et al. 2021).
 - **inside tissue** (backstop): a point of the scope's distal 10 mm lies inside the deformed tetrahedra deeper
-  than ``BACKSTOP_DEPTH_M`` for ``SUSTAIN_STEPS`` steps. The contact should never allow it; if it happens
-  it is a failure of the wall, never a silent pass.
+  than ``BACKSTOP_DEPTH_M`` (3 mm) for ``SUSTAIN_STEPS`` steps. The contact should never allow it; if it
+  happens it is a failure of the wall, never a silent pass. Why 3 mm and not less: linear co-rotational
+  tetrahedra at the contact invert under the tip (on the coarse portio face already at 1–2 N of tip force),
+  and an inverted element folds over the scope. Measured: the tip centre then lies 2.3–2.45 mm "inside"
+  tetrahedra while the collision surface stays outside the capsule (within its 0.2 mm tolerance) — a
+  volume-mesh artefact, not a passage through tissue. A 1.5 mm backstop ended 7 of 12 approaches that merely
+  missed the os as false passages at 1.2–1.9 N.
 - **axis crossing** (backstop): the scope axis crosses a collision triangle for ``SUSTAIN_STEPS`` steps.
 
 Not a criterion: element crush. The design (§5b) suggests flagging V/V0 < 0.2 near the contact as failure, since
@@ -37,8 +42,7 @@ import numpy as np
 from ..anatomy import Anatomy
 
 SUSTAIN_STEPS = 3  # 20 ms at 150 Hz: a sustained load, not one solver step [E] (design §5e)
-BACKSTOP_DEPTH_M = 1.5e-3  # deeper than the mesh's chord error (the tets' inner faces cut the lumen by
-# ~0.3 mm at rest) and well under the 2.5 mm radius a slip-through needs [E]
+BACKSTOP_DEPTH_M = 3.0e-3  # above the folded-mesh artefact (below), at the depth the issue's goal names [E]
 FAILURE_KINDS = ("false_passage", "perforation")
 CRITERIA = ("tip_force", "inside_tissue", "axis_crossing")
 
