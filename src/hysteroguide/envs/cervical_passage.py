@@ -283,10 +283,11 @@ class CervicalPassageEnv(gym.Env):
         if i >= len(cps):
             return 0
         s, dist = self.anatomy.geometry.project(tip.reshape(1, 3))
-        lumen = float(self.anatomy.geometry.lumen_radius(s)[0])
         tol = self.config.checkpoint_tolerance_mm * 1e-3
-        if not (cps[i] - tol <= s[0] <= cps[i] + self.config.checkpoint_window_mm * 1e-3 and dist[0] <= lumen + 2e-3):
+        if not cps[i] - tol <= s[0] <= cps[i] + self.config.checkpoint_window_mm * 1e-3:
             return 0
+        if dist[0] > float(self.anatomy.geometry.lumen_radius(s)[0]) + 2e-3:
+            return 0  # (the lumen radius costs ~0.8 ms: only asked inside the window)
         if i == len(cps) - 1 and not tip_reached_cavity(self.anatomy, tip):
             return 0  # the last one, in the cavity, counts only with the success test: until then its
             # distance term keeps pulling (else an agent could stop 0.5 mm short, owing nothing)

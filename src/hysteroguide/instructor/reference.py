@@ -116,7 +116,19 @@ class ExpertReference:
         return int(np.clip(np.digitize(depth_mm, self.edges_mm) - 1, 0, len(self.edges_mm) - 2))
 
     def _samples(self, series: list[np.ndarray], b: int, minimum: int) -> np.ndarray:
-        """The bin's samples, widened symmetrically to neighbouring bins until there are ``minimum``."""
+        """The bin's samples, widened symmetrically to neighbouring bins until there are ``minimum`` (sorted;
+        computed once per series and bin: the instructor asks every step)."""
+        cache = self.__dict__.get("_pooled")
+        if cache is None:
+            cache = {}
+            object.__setattr__(self, "_pooled", cache)
+        key = (id(series), b, minimum)
+        if key not in cache:
+            cache[key] = self._pool(series, b, minimum)
+        return cache[key]
+
+    @staticmethod
+    def _pool(series: list[np.ndarray], b: int, minimum: int) -> np.ndarray:
         nb = len(series)
         for width in range(nb):
             lo, hi = max(0, b - width), min(nb, b + width + 1)
