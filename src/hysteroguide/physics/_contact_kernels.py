@@ -124,7 +124,7 @@ def _segment_crosses(ox, oy, oz, dx, dy, dz, a, b, c):
 def detect_features(points, edges, tris, tau_e, tau_f, reach_e, reach_f, centre, axis, length, radius, cull, gap,
                     close_t, edge_s, face_b):
     """Gaps of every feature of the collision surface to the capsule; returns how many triangles the scope
-    axis (from the tip centre back) crosses.
+    axis (from the tip centre back) crosses, and the depth of the deepest surface point inside the capsule.
 
     ``gap`` and ``close_t`` have one entry per feature (vertices, then edges, then faces): the gap (edges and
     faces less their faceting tolerance) and the closest axis point (m behind the tip centre). An edge counts
@@ -136,6 +136,9 @@ def detect_features(points, edges, tris, tau_e, tau_f, reach_e, reach_f, centre,
     nv = points.shape[0]
     ne = edges.shape[0]
     capsule_gaps(points, centre, axis, length, radius, gap[:nv], close_t[:nv])
+    deepest = 0.0
+    for i in range(nv):
+        deepest = max(deepest, -gap[i])
     for j in range(ne):
         k = nv + j
         a, b = edges[j, 0], edges[j, 1]
@@ -152,6 +155,7 @@ def detect_features(points, edges, tris, tau_e, tau_f, reach_e, reach_f, centre,
         qy = points[a, 1] + s * (points[b, 1] - points[a, 1]) - (centre[1] - t * axis[1])
         qz = points[a, 2] + s * (points[b, 2] - points[a, 2]) - (centre[2] - t * axis[2])
         gap[k] = np.sqrt(qx * qx + qy * qy + qz * qz) - radius + tau_e[j]
+        deepest = max(deepest, tau_e[j] - gap[k])
         close_t[k] = t
         edge_s[j] = s
     # the crossing test runs from the tip centre back: the apex itself may dip into a face by its tolerance
@@ -182,9 +186,10 @@ def detect_features(points, edges, tris, tau_e, tau_f, reach_e, reach_f, centre,
             gap[k] = FAR
             continue
         gap[k] = np.sqrt(qx * qx + qy * qy + qz * qz) - radius + tau_f[f]
+        deepest = max(deepest, tau_f[f] - gap[k])
         face_b[f, 0] = wb
         face_b[f, 1] = wc
-    return crossings
+    return crossings, deepest
 
 
 @njit(cache=_CACHE, error_model="numpy")
@@ -498,3 +503,20 @@ def pgs_friction(W, b, mu, lam, max_sweeps, tol):
         if change <= tol * scale:
             break
     return sweeps
+
+
+@njit(cache=_CACHE, fastmath=True, error_model="numpy")
+def scatter_forces(nodes, weights, forces, frames, out):
+    """out[node] += weight * (frame^T lam) for every row's up to 12 (node, weight) pairs (out zeroed first)."""
+    out[:, :] = 0.0
+    for i in range(nodes.shape[0]):
+        fx = forces[i, 0] * frames[i, 0, 0] + forces[i, 1] * frames[i, 1, 0] + forces[i, 2] * frames[i, 2, 0]
+        fy = forces[i, 0] * frames[i, 0, 1] + forces[i, 1] * frames[i, 1, 1] + forces[i, 2] * frames[i, 2, 1]
+        fz = forces[i, 0] * frames[i, 0, 2] + forces[i, 1] * frames[i, 1, 2] + forces[i, 2] * frames[i, 2, 2]
+        for m in range(12):
+            w = weights[i, m]
+            if w != 0.0:
+                n = nodes[i, m]
+                out[n, 0] += w * fx
+                out[n, 1] += w * fy
+                out[n, 2] += w * fz

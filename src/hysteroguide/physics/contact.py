@@ -59,7 +59,9 @@ class ContactSolution:
         if not len(self.features):
             return np.zeros(3)
         f = np.einsum("ka,kar->kr", self.forces, self.frames)
-        return -np.cross(self.levers, f).sum(0)
+        r = self.levers  # sum of r x f, written out (np.cross costs ~25 µs of overhead per call)
+        return -np.array([(r[:, 1] * f[:, 2] - r[:, 2] * f[:, 1]).sum(), (r[:, 2] * f[:, 0] - r[:, 0] * f[:, 2]).sum(),
+                          (r[:, 0] * f[:, 1] - r[:, 1] * f[:, 0]).sum()])
 
     def tip_normal_force(self, axis: np.ndarray) -> float:
         """Sum of the normal forces on the tip hemisphere within 60° of the axis (N): the load that could
@@ -84,6 +86,7 @@ class _Detection:
     edge_s: np.ndarray
     face_b: np.ndarray
     crossings: int
+    deepest: float = 0.0  # deepest surface point inside the scope, faceting tolerance included (m, >= 0)
 
 
 class ScopeContact:
@@ -103,15 +106,16 @@ class ScopeContact:
         self._local = np.full(len(fem.rest), -1, dtype=np.int64)
         self._local[self.contact_nodes] = np.arange(len(self.contact_nodes))
         self.compliance = fem.compliance(self.contact_nodes)  # (3nc, 3nc)
-        nv, nf = s.n_vertices, s.n_features
-        self._tol = np.concatenate([np.zeros(nv), s.edge_tolerance_m, s.face_tolerance_m])
+        nf = s.n_features
         self._warm = np.zeros((nf, 3))
+        self._warm_ids = np.zeros(0, dtype=np.int64)
         self._slot = np.full(len(fem.rest), -1, dtype=np.int64)
         self.state = self._detect(fem.x, fem.v, np.zeros(3), np.array([1.0, 0.0, 0.0]))
         self._trial = self.state
 
     def reset(self) -> None:
         self._warm[:] = 0.0
+        self._warm_ids = np.zeros(0, dtype=np.int64)
 
     def _detect(self, x: np.ndarray, v_nodes: np.ndarray, centre: np.ndarray, axis: np.ndarray) -> _Detection:
         s = self.surface
@@ -123,10 +127,11 @@ class ScopeContact:
         n = s.n_features
         det = _Detection(pts, np.empty(n), np.empty(n), vel, np.empty(len(s.edges)),
                          np.empty((len(s.triangles), 2)), 0)
-        det.crossings = int(ck.detect_features(
+        crossings, deepest = ck.detect_features(
             pts, s.edges, s.triangles, s.edge_tolerance_m, s.face_tolerance_m, s.edge_reach_m, s.face_reach_m,
             centre, axis, self.scope.shaft_length_m, self.scope.radius_m, DETECTION_CULL_M, det.gap, det.close_t,
-            det.edge_s, det.face_b))
+            det.edge_s, det.face_b)
+        det.crossings, det.deepest = int(crossings), float(deepest)
         return det
 
     @property
@@ -163,11 +168,7 @@ class ScopeContact:
 
     def max_penetration(self) -> float:
         """Deepest point of the collision surface inside the scope (m, >= 0), faceting tolerance included."""
-        g = self.state.gap
-        near = g < 1.0
-        if not near.any():
-            return 0.0
-        return float(max(0.0, -(g[near] - self._tol[near]).min()))
+        return self.state.deepest
 
     @property
     def axis_crossings(self) -> int:
@@ -181,7 +182,8 @@ class ScopeContact:
         dt = self.fem.dt
         k = len(cand)
         if k == 0:
-            self._warm[:] = 0.0
+            self._warm[self._warm_ids] = 0.0
+            self._warm_ids = cand
             return _empty_solution()
         st, s = self.state, self.surface
         nodes, w, pt, ct, cg = ck.gather_rows(cand, st.points, st.gap, st.close_t, s.edges, s.triangles,
@@ -192,15 +194,14 @@ class ScopeContact:
         lam = np.ascontiguousarray(self._warm[cand].ravel())
         sweeps = ck.pgs_friction(W, b, self.mu, lam, PGS_MAX_SWEEPS, PGS_TOLERANCE)
         forces = lam.reshape(k, 3)
-        self._warm[:] = 0.0
+        self._warm[self._warm_ids] = 0.0  # only the last step's candidates hold a warm start
         self._warm[cand] = forces
+        self._warm_ids = cand
         return ContactSolution(cand, nodes, w, ct, frames, levers, forces, sweeps)
 
     def nodal_forces(self, sol: ContactSolution) -> np.ndarray:
         """Contact forces on the tissue nodes (N, 3)."""
         f = np.zeros_like(self.fem.rest)
         if len(sol.features):
-            fv = np.einsum("ka,kar->kr", sol.forces, sol.frames)
-            contrib = sol.weights[:, :, None] * fv[:, None, :]
-            np.add.at(f, sol.nodes.ravel(), contrib.reshape(-1, 3))
+            ck.scatter_forces(sol.nodes, sol.weights, sol.forces, sol.frames, f)
         return f

@@ -79,6 +79,7 @@ class CorotationalFEM:
         A = sp.diags((1 + rayleigh_mass * dt) * mass3) + (beta * dt + dt * dt) * (self.K0 + Ks)
         self.free_nodes = ~np.asarray(anatomy.anchored, dtype=bool)
         self.free_dofs = np.flatnonzero(np.repeat(self.free_nodes, 3))
+        self._all_free = bool(self.free_nodes.all())
         A_ff = sp.csc_matrix(A)[self.free_dofs][:, self.free_dofs]
         self._lu = spla.splu(A_ff, permc_spec="MMD_AT_PLUS_A", diag_pivot_thresh=0.0,
                              options={"SymmetricMode": True})
@@ -106,8 +107,10 @@ class CorotationalFEM:
     # --- solves ----------------------------------------------------------------------------------------
     def solve(self, rhs: np.ndarray) -> np.ndarray:
         """A^-1 rhs on the free DOFs; rhs (N,3) or (3N, k); anchored DOFs get zero."""
-        flat = rhs.reshape(3 * len(self.rest), -1)[self.free_dofs]
-        sol = self._lu.solve(np.ascontiguousarray(flat))
+        flat = rhs.reshape(3 * len(self.rest), -1)
+        if self._all_free:  # no Dirichlet node (the default anatomy): no gather and scatter
+            return self._lu.solve(np.ascontiguousarray(flat)).reshape(rhs.shape)
+        sol = self._lu.solve(np.ascontiguousarray(flat[self.free_dofs]))
         out = np.zeros((3 * len(self.rest), flat.shape[1]))
         out[self.free_dofs] = sol
         return out.reshape(rhs.shape)

@@ -104,6 +104,8 @@ class FemTissueSim:
             axis_new = rotate(body.axis, dt * w_scope)
             axis_new = axis_new / np.linalg.norm(axis_new)  # as RigidScope.advance will commit it
             gaps = self.contact.trial_gaps(x_new, v_tissue, centre_new, axis_new)
+            if not gaps.min() < -PENETRATION_TOLERANCE_M:
+                break  # (fast path: nothing is deep at all)
             missed = gaps < -PENETRATION_TOLERANCE_M
             if len(sol.features):
                 missed[sol.features] = False
