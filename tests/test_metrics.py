@@ -216,7 +216,7 @@ def test_failed_attempt_has_no_execution_time_and_no_contact_gives_nan():
 
 def test_as_dict_holds_every_metric_and_the_paper_metrics_are_lower_is_better():
     d = attempt_metrics(make_trajectory("success")).as_dict()
-    assert list(d) == [*METRIC_NAMES[:6], "success", *METRIC_NAMES[6:]]
+    assert list(d) == [*METRIC_NAMES[:6], "success", "tissue_failure", *METRIC_NAMES[6:]]
     assert set(LOWER_IS_BETTER) == {"max_force_N", "integral_force_Ns", "force_fft", "execution_time_s"}
     assert all(LOWER_IS_BETTER.values())
 

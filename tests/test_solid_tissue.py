@@ -24,10 +24,10 @@ ANTEFLEXED_STENOTIC = AnatomyParams(flexion_angle_deg=100, stenosis_factor=0.6)
 
 # --- a capsule pushed into a block --------------------------------------------------------------------------
 def _block_anatomy(base, h_mm: float):
-    """A 10 x 24 x 24 mm block (x from 0 to 10 mm) of 30 kPa tissue, its back face clamped, meshed with cubes
+    """A 10 x 12 x 12 mm block (x from 0 to 10 mm) of 30 kPa tissue, its back face clamped, meshed with cubes
     of side ``h_mm`` split into 6 tetrahedra each; its boundary is the collision surface (no lumen)."""
-    n = (int(round(10 / h_mm)), int(round(24 / h_mm)), int(round(24 / h_mm)))
-    axes = [np.linspace(lo, hi, k + 1) * MM for (lo, hi), k in zip(((0, 10), (-12, 12), (-12, 12)), n, strict=True)]
+    n = (int(round(10 / h_mm)), int(round(12 / h_mm)), int(round(12 / h_mm)))
+    axes = [np.linspace(lo, hi, k + 1) * MM for (lo, hi), k in zip(((0, 10), (-6, 6), (-6, 6)), n, strict=True)]
     grid = np.stack(np.meshgrid(*axes, indexing="ij"), -1).reshape(-1, 3)
     idx = np.arange(len(grid)).reshape(n[0] + 1, n[1] + 1, n[2] + 1)
     kuhn = [(0, 1, 3, 7), (0, 1, 5, 7), (0, 2, 3, 7), (0, 2, 6, 7), (0, 4, 5, 7), (0, 4, 6, 7)]
