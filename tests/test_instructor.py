@@ -307,3 +307,10 @@ def test_assess_command_bad_input_exits_2_and_writes_nothing(small_demos, tmp_pa
         assert res.exit_code == 2, res.output
         assert text in res.output and res.output.count("error:") == 1
         assert not out.exists()
+
+
+def test_a_tissue_failure_is_flagged_at_once(coach, default_anatomy):
+    o = _obs(default_anatomy, 20.0, force_n=0.5)
+    event = {"kind": "false_passage", "criterion": "tip_force", "region": "cervix"}
+    g = coach.step(o, {"time_s": 0.0, "failure": event}, np.zeros(5))
+    assert g.message.key == "stop_withdraw" and "false passage" in g.message.rule

@@ -106,9 +106,13 @@ class Instructor:
         self._told_pause = False
 
     # --- the rules ---------------------------------------------------------------------------------------------
-    def _rules(self, t: float, f: dict[str, float], zone: str, cue: DirectionCue) -> list[tuple[str, str]]:
+    def _rules(self, t: float, f: dict[str, float], zone: str, cue: DirectionCue,
+               failure: dict | None = None) -> list[tuple[str, str]]:
         c, ref = self.config, self.reference
         depth, fired = f["depth_mm"], []
+        if failure:  # the tissue failed (env outcome false_passage / perforation): the one thing to say
+            fired.append(("stop_withdraw", f"tissue failure: {failure.get('kind', '?').replace('_', ' ')} "
+                                           f"({failure.get('criterion', '?')}, {failure.get('region', '?')})"))
         if zone == "stop":
             fired.append(("stop_withdraw", f"|F| = {f['force_n']:.1f} N >= {c.red_max_n:g} N (stop)"))
         elif zone == "red" and t - self.zone.entered_at >= c.stop_red_s - 1e-9:
@@ -162,7 +166,7 @@ class Instructor:
         zone = self.zone.update(t, force, green_max)
         agent = np.asarray(self.policy(o.astype(np.float32)), dtype=np.float64).reshape(-1)
         cue = self.direction.update(t, self.dt, agent[:3] * self._step_m, a[:3] * self._step_m, axis)
-        message, new = self.board.offer(t, self._rules(t, f, zone, cue))
+        message, new = self.board.offer(t, self._rules(t, f, zone, cue, info.get("failure")))
         self._prev_zone = zone
         # the expert-band score
         pct = {k: ref.percentile_of(k, depth, f[k]) for k in FEATURES}
