@@ -23,7 +23,7 @@ test: $(STAMP)
 	$(BIN)/python -m pytest -q
 
 # The main job on the bundled default anatomy: expert cohort, fast SAC training, evaluation, report
-# (about 8 min on 2 cores; 2.5 min once the expert cohort is cached).
+# (about 33 min on 2 cores; 22 min once the expert cohort is cached).
 demo: $(STAMP)
 	@out=$(OUT); if [ -e $$out ]; then out=$(OUT)-$$(date +%Y%m%d-%H%M%S); fi; \
 	$(BIN)/hysteroguide reproduce --preset quick --out $$out && echo "Report: $$out/report.html"

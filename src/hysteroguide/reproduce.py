@@ -46,7 +46,7 @@ class ReproducePreset:
 
 REPRODUCE_PRESETS = {
     "quick": ReproducePreset("quick", "fast", description="fast preset (modern SAC, at most 100 episodes), 50 "
-                                                          "evaluation episodes: about 8 min on 2 cores, 2.5 with "
+                                                          "evaluation episodes: about 33 min on 2 cores, 22 with "
                                                           "the cohort cached"),
     "paper": ReproducePreset("paper", "paper", description="the paper's learning process (1000 episodes): hours"),
     "tiny": ReproducePreset("tiny", "fast", {"schedule.episodes": 2, "schedule.pretrain_updates": 20,
