@@ -136,19 +136,19 @@ class CanalGeometry:
         return np.array([1.0, 0.0, 0.0])
 
     # --- lumen --------------------------------------------------------------------------------------------
+    @functools.cached_property
+    def _lumen_profile(self) -> PchipInterpolator:
+        """The radius profile through the canal, built once (rebuilding it cost ~0.8 ms a call)."""
+        p, L = self.params, self.canal_length_m
+        radii = [d / 2 * MM for d in (p.external_os_diameter_mm, p.mid_canal_diameter_mm,
+                                      p.internal_os_effective_diameter_mm)]
+        return PchipInterpolator([0.0, 0.45 * L, L], radii)
+
     def lumen_radius(self, s: np.ndarray) -> np.ndarray:
         """Lumen radius (m) along the canal; fusiform, narrowest at the internal os, opening into the cavity."""
-        p = self.params
         L = self.canal_length_m
-        r_e = p.external_os_diameter_mm / 2 * MM
-        r_m = p.mid_canal_diameter_mm / 2 * MM
-        r_i = p.internal_os_effective_diameter_mm / 2 * MM
-        prof = self.__dict__.get("_lumen_profile")
-        if prof is None:  # the geometry is immutable: build the interpolator once (~0.8 ms a call saved)
-            prof = PchipInterpolator([0.0, 0.45 * L, L], [r_e, r_m, r_i])
-            object.__setattr__(self, "_lumen_profile", prof)
         s = np.asarray(s, dtype=float)
-        r = prof(np.clip(s, 0.0, L))
+        r = self._lumen_profile(np.clip(s, 0.0, L))
         funnel = np.clip((s - L) / (_FUNNEL_MM * MM), 0.0, 1.0)
         return r + funnel**2 * 1.0 * MM
 
@@ -170,14 +170,14 @@ class CanalGeometry:
         s = np.linspace(0.0, end, n)
         return s, self.point(s)
 
+    @functools.cached_property
+    def _projection_samples(self) -> tuple[np.ndarray, np.ndarray]:
+        """The default dense samples of :meth:`project`, taken once (~0.1 ms a call saved)."""
+        return self.centreline_samples(600, extra_m=0.02)
+
     def project(self, points: np.ndarray, n: int = 600) -> tuple[np.ndarray, np.ndarray]:
         """Closest centreline arc length and distance for each point (dense sampling)."""
-        key = ("project", n)
-        cached = self.__dict__.get("_samples_cache", {}).get(key)
-        if cached is None:  # the geometry is immutable: sample the centreline once (~0.1 ms a call saved)
-            cached = self.centreline_samples(n, extra_m=0.02)
-            object.__setattr__(self, "_samples_cache", {**self.__dict__.get("_samples_cache", {}), key: cached})
-        s, c = cached
+        s, c = self._projection_samples if n == 600 else self.centreline_samples(n, extra_m=0.02)
         pts = np.atleast_2d(points)
         d2 = ((pts[:, None, :] - c[None, :, :]) ** 2).sum(-1)
         k = d2.argmin(1)

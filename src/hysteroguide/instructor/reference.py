@@ -19,6 +19,7 @@ recorded :class:`~hysteroguide.trajectory.Trajectory` (:func:`trajectory_feature
 
 from __future__ import annotations
 
+import functools
 from collections.abc import Sequence
 from dataclasses import dataclass
 
@@ -118,14 +119,14 @@ class ExpertReference:
     def _samples(self, series: list[np.ndarray], b: int, minimum: int) -> np.ndarray:
         """The bin's samples, widened symmetrically to neighbouring bins until there are ``minimum`` (sorted;
         computed once per series and bin: the instructor asks every step)."""
-        cache = self.__dict__.get("_pooled")
-        if cache is None:
-            cache = {}
-            object.__setattr__(self, "_pooled", cache)
         key = (id(series), b, minimum)
-        if key not in cache:
-            cache[key] = self._pool(series, b, minimum)
-        return cache[key]
+        if key not in self._pooled:
+            self._pooled[key] = self._pool(series, b, minimum)
+        return self._pooled[key]
+
+    @functools.cached_property
+    def _pooled(self) -> dict[tuple[int, int, int], np.ndarray]:
+        return {}
 
     @staticmethod
     def _pool(series: list[np.ndarray], b: int, minimum: int) -> np.ndarray:

@@ -134,15 +134,6 @@ class ScopeContact:
         det.crossings, det.deepest = int(crossings), float(deepest)
         return det
 
-    @property
-    def points(self) -> np.ndarray:
-        return self.state.points
-
-    @property
-    def gaps(self) -> np.ndarray:
-        """Gap of every feature (vertices, edges, faces; edges and faces less their faceting tolerance)."""
-        return self.state.gap
-
     def update_gaps(self, x: np.ndarray, centre: np.ndarray, axis: np.ndarray,
                     v_nodes: np.ndarray | None = None) -> np.ndarray:
         """Map the collision surface onto ``x`` and measure its features' gaps to the capsule."""

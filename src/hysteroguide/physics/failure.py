@@ -16,8 +16,8 @@ it silently. Here failure is a physical criterion with sourced thresholds, check
   tetrahedra at the contact invert under the tip (on the coarse portio face already at 1–2 N of tip force),
   and an inverted element folds over the scope. Measured: the tip centre then lies 2.3–2.45 mm "inside"
   tetrahedra while the collision surface stays outside the capsule (within its 0.2 mm tolerance) — a
-  volume-mesh artefact, not a passage through tissue. A 1.5 mm backstop ended 7 of 12 approaches that merely
-  missed the os as false passages at 1.2–1.9 N.
+  volume-mesh artefact, not a passage through tissue. With a 1.5 mm backstop, 8 of 12 approaches that
+  missed the os ended on it, 5 of them at only 1.2–1.9 N of tip force.
 - **axis crossing** (backstop): the scope axis crosses a collision triangle for ``SUSTAIN_STEPS`` steps.
 
 Not a criterion: element crush. The design (§5b) suggests flagging V/V0 < 0.2 near the contact as failure, since
@@ -43,7 +43,6 @@ from ..anatomy import Anatomy
 
 SUSTAIN_STEPS = 3  # 20 ms at 150 Hz: a sustained load, not one solver step [E] (design §5e)
 BACKSTOP_DEPTH_M = 3.0e-3  # above the folded-mesh artefact (below), at the depth the goal names [E]
-FAILURE_KINDS = ("false_passage", "perforation")
 CRITERIA = ("tip_force", "inside_tissue", "axis_crossing")
 
 

@@ -39,14 +39,12 @@ FACET_SLACK_M = 0.1e-3  # ...plus this: edges between touching vertices stay out
 class CollisionSurface:
     vertex_tet: np.ndarray  # (V,) tetrahedron each vertex is bound to
     vertex_weights: np.ndarray  # (V, 4) barycentric weights in it
-    rest_vertices: np.ndarray  # (V, 3) m
     triangles: np.ndarray  # (F, 3) vertex indices
     edges: np.ndarray  # (E, 2) unique edges, vertex indices
     edge_tolerance_m: np.ndarray  # (E,)
     face_tolerance_m: np.ndarray  # (F,)
     edge_reach_m: np.ndarray  # (E,) half the rest edge length: any edge point lies this close to a vertex
     face_reach_m: np.ndarray  # (F,) longest rest edge: any face point lies this close to a vertex
-    n_lumen_vertices: int  # vertices [0, n) are the lumen mesh's; the rest are outer-surface nodes
 
     @property
     def n_vertices(self) -> int:
@@ -100,12 +98,10 @@ def build_collision_surface(anatomy: Anatomy, scope_radius_m: float) -> Collisio
     return CollisionSurface(
         vertex_tet=np.ascontiguousarray(tet),
         vertex_weights=np.ascontiguousarray(weights),
-        rest_vertices=np.ascontiguousarray(rest),
         triangles=np.ascontiguousarray(tris),
         edges=np.ascontiguousarray(edges),
         edge_tolerance_m=np.minimum(ell**2 / (8 * r), FACET_TOLERANCE_MAX_M) + FACET_SLACK_M,
         face_tolerance_m=np.minimum(circum**2 / (2 * r), FACET_TOLERANCE_MAX_M) + FACET_SLACK_M,
         edge_reach_m=0.5 * ell,
         face_reach_m=np.maximum(np.maximum(la, lb), lc),
-        n_lumen_vertices=n_lumen,
     )
