@@ -1,0 +1,228 @@
+"""Simulated novices for studying the instructor: the experts' motion model with novice traits.
+
+The novices are synthetic, like the experts (:mod:`.cohort`): no trainee recorded these. Each novice style is a
+frozen :class:`~.motion.ExpertStyle` built from one expert of the cohort (or the cohort's mean hand) by the
+mapping of ``shared/reference/instructor-evidence.md`` §3 ("How to express this as ExpertStyle traits", [E]):
+
+| trait | novice = expert × | source |
+|---|---|---|
+| ``speed_mm_s`` | 0.7 | §3 [E] (novices slower: GI Mentor 1.4-2.5× time, arthroscopy 1.6× [S]) |
+| ``corrective_probability`` | 2 (cap 0.8) | §3 [E] (novices less smooth, endovascular [S]) |
+| ``hesitation_probability`` | 2 | §3 [E] (hesitation, the main source of novice time) |
+| ``hesitation_s`` | 1.5 | §3 [E] |
+| ``aim_skill`` | −0.3 | §3 [E] |
+| ``comfort_force_n`` | 1.8 (backs off later) | §3 [E] from Horeman 2010 peak force 1.8× [S] |
+| ``tremor_rms_um`` | 1.3 | §3 [E] |
+| ``os_pause_s`` | 0 ("pushes through") or ×2 ("freezes") | §3 [E] |
+
+``NOVICE_STYLES`` are the four styles the instructor may be tuned on; ``HELD_OUT_STYLE`` is a fifth, built by the
+same mapping from the cohort's mean expert, that is never run while anything is tuned (the study reports it in
+its held-out novices, §4.6 "keep one novice style the designer never looked at"). The table below is frozen:
+it was committed before the instructor's study was tuned, and calibration changed no trait after that.
+
+Novice trials run with a 300 s limit (§3: "use 300 s"; the experts' is 120 s, the agent's 20 s).
+
+**Calibration, measured** (``python -m hysteroguide.experts.novice --trials 3``: 3 trials per tuned style on the
+default anatomy, against the cached default expert cohort, cohort medians; the held-out style excluded):
+see ``NOVICE_RATIOS_MEASURED`` — the targets are t_e 1.4-2.5× (GI Mentor [S], §3 target 2×), F_max 1.8×
+(Horeman [S]) and mean force 2.3× (Horeman [S]; §3 target 2×), each ±25 % as in the fidelity row of §3.
+
+:class:`NovicePolicy` adds to the expert hand the few handles a cue-following model needs (lower the push
+set-point, end a wait, halt and withdraw, slow down, pause, scale the aim noise); a novice that is never cued
+behaves exactly as :class:`~.motion.ExpertPolicy` with its style.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Callable
+from dataclasses import replace
+
+import numpy as np
+
+from ..envs.cervical_passage import CervicalPassageEnv
+from ..envs.config import EnvConfig
+from ..trajectory import Trajectory
+from .cohort import EXPERTS, expert_by_name
+from .motion import ExpertPolicy, ExpertStyle, min_jerk
+
+NOVICE_TRIAL_LIMIT_S = 300.0  # §3: "Novice trials need a longer limit than the experts' 120 s; use 300 s" [E]
+
+# --- the §3 mapping [E] -------------------------------------------------------------------------------------------
+SPEED_FACTOR = 0.7
+CORRECTIVE_FACTOR, CORRECTIVE_CAP = 2.0, 0.8
+HESITATION_P_FACTOR = 2.0
+HESITATION_S_FACTOR = 1.5
+AIM_SKILL_DROP = 0.3
+COMFORT_FORCE_FACTOR = 1.8
+TREMOR_FACTOR = 1.3
+OS_PAUSE_FREEZE_FACTOR = 2.0
+
+
+def novice_from_expert(expert: ExpertStyle, name: str, os_pause: str, rationale: str) -> ExpertStyle:
+    """The §3 mapping of one expert's traits to a novice's; ``os_pause`` "push" (0 s) or "freeze" (doubled)."""
+    if os_pause not in ("push", "freeze"):
+        raise ValueError(f"os_pause={os_pause!r} must be 'push' or 'freeze'")
+    return replace(
+        expert, name=name, rationale=rationale,
+        speed_mm_s=expert.speed_mm_s * SPEED_FACTOR,
+        corrective_probability=min(CORRECTIVE_CAP, expert.corrective_probability * CORRECTIVE_FACTOR),
+        hesitation_probability=expert.hesitation_probability * HESITATION_P_FACTOR,
+        hesitation_s=expert.hesitation_s * HESITATION_S_FACTOR,
+        aim_skill=max(0.0, expert.aim_skill - AIM_SKILL_DROP),
+        comfort_force_n=expert.comfort_force_n * COMFORT_FORCE_FACTOR,
+        tremor_rms_um=expert.tremor_rms_um * TREMOR_FACTOR,
+        os_pause_s=0.0 if os_pause == "push" else expert.os_pause_s * OS_PAUSE_FREEZE_FACTOR,
+    )
+
+
+def _mean_expert() -> ExpertStyle:
+    """The cohort's mean hand (every numeric trait averaged over the five experts)."""
+    numeric = {k: float(np.mean([getattr(e, k) for e in EXPERTS])) for k in (
+        "speed_mm_s", "submovement_mm", "corrective_probability", "dwell_s", "os_pause_s", "hesitation_probability",
+        "hesitation_s", "comfort_force_n", "aim_skill", "tremor_rms_um", "tremor_hz", "isthmus_speed_factor",
+        "speed_variability")}
+    return ExpertStyle(name="mean", rationale="the cohort's mean expert", **numeric)
+
+
+# --- the frozen style table ---------------------------------------------------------------------------------------
+NOVICE_STYLES: tuple[ExpertStyle, ...] = (
+    novice_from_expert(expert_by_name("steady"), "pusher", "push",
+                       "A trainee with a textbook model in mind who does not yet feel the os: steady's hand through "
+                       "the §3 mapping, pushing through the internal os without a pause."),
+    novice_from_expert(expert_by_name("brisk"), "eager", "push",
+                       "Confident too early: brisk's long submovements at novice speed, late back-off, no pause."),
+    novice_from_expert(expert_by_name("cautious"), "freezer", "freeze",
+                       "Anxious: cautious's short steps with doubled hesitation and a frozen, doubled os pause."),
+    novice_from_expert(expert_by_name("tremulous"), "shaky", "freeze",
+                       "A tremulous beginner: the largest tremor (1.3 × 190 µm RMS), poor aim, a long os pause."),
+)
+HELD_OUT_STYLE: ExpertStyle = novice_from_expert(
+    _mean_expert(), "average", "push",
+    "Held out: the cohort's mean expert through the §3 mapping, pushing through the os. Never run while the "
+    "instructor or the cue-following model is tuned.")
+ALL_NOVICE_STYLES: tuple[ExpertStyle, ...] = (*NOVICE_STYLES, HELD_OUT_STYLE)
+
+# measured by `python -m hysteroguide.experts.novice` (see the module docstring); None until measured
+NOVICE_RATIOS_MEASURED: dict[str, float] | None = None
+
+
+def novice_by_name(name: str) -> ExpertStyle:
+    for s in ALL_NOVICE_STYLES:
+        if s.name == name:
+            return s
+    raise KeyError(f"unknown novice style {name!r}; the styles are: {', '.join(s.name for s in ALL_NOVICE_STYLES)}")
+
+
+def novice_config(base: EnvConfig | None = None) -> EnvConfig:
+    """The env settings of a novice trial: the default ones with the 300 s limit."""
+    return replace(base or EnvConfig(), max_episode_time_s=NOVICE_TRIAL_LIMIT_S)
+
+
+def novice_seed(seed: int, index: int) -> int:
+    """Reset seed of novice ``index`` of a study seeded ``seed`` (the novice's hand and the env start)."""
+    return int(np.random.SeedSequence([seed, 0x0A1CE, index]).generate_state(1)[0])
+
+
+class NovicePolicy(ExpertPolicy):
+    """The expert hand with a novice's style, plus the handles a cue-following model acts through.
+
+    Every handle takes the current trial time (``t_s``, the policy's own clock: steps × dt) and changes only the
+    novice's plan (its set-point, waits, target arc length, speed, noise); the motor output stays that of
+    :class:`~.motion.ExpertPolicy`.
+    """
+
+    def __init__(self, anatomy, style: ExpertStyle, config: EnvConfig | None = None,
+                 max_trial_s: float = NOVICE_TRIAL_LIMIT_S) -> None:
+        super().__init__(anatomy, style, config or novice_config(), max_trial_s=max_trial_s)
+
+    def reset(self, rng: np.random.Generator) -> None:
+        super().reset(rng)
+        self._noise = (self.tremor.copy(), self.drift.copy())
+        self.noise_gain = 1.0
+
+    @property
+    def time_s(self) -> float:
+        """The time of the next action (the policy's clock)."""
+        return self.k * self.dt
+
+    @property
+    def set_point_n(self) -> float:
+        """The felt force at which this novice backs off (the push set-point)."""
+        return float(self.comfort)
+
+    @property
+    def waiting(self) -> bool:
+        """Between submovements (a dwell, a hesitation, the os pause or a back-off pause)."""
+        return self.segment is None and self.wait_until > self.time_s and self.s_plan < self._s_end - 1e-6
+
+    def _s_now(self) -> float:
+        if self.segment is None:
+            return self.s_plan
+        s0, s1, t0, dur = self.segment
+        return s0 + (s1 - s0) * min_jerk((self.time_s - t0) / dur)
+
+    def lower_set_point(self, toward_n: float, gain: float) -> None:
+        """Move the push set-point a fraction ``gain`` of the way down to ``toward_n`` (never up)."""
+        if self.comfort > toward_n:
+            self.comfort = self.comfort - gain * (self.comfort - toward_n)
+
+    def resume(self) -> None:
+        """End the current wait now: the next submovement starts at the next step."""
+        if self.waiting:
+            if not self.os_paused and abs(self.s_plan - self._s_os) < 1e-6:
+                self.os_paused = True
+            self.wait_until = self.time_s
+
+    def halt_and_withdraw(self, withdraw_m: float, halt_s: float) -> None:
+        """Stop the current submovement, pull the plan back by ``withdraw_m`` and wait ``halt_s``."""
+        t = self.time_s
+        self.s_plan = max(self._s_now() - withdraw_m, 0.0)
+        self.segment = (self.s_plan, self.s_plan, t, 0.3)  # as the expert's own back-off (motion.py)
+        self.wait_until = t + 0.3 + halt_s
+
+    def pause(self, pause_s: float) -> None:
+        """Stop where the plan is now and wait ``pause_s``."""
+        t = self.time_s
+        self.s_plan = self._s_now()
+        self.segment = None
+        self.wait_until = max(self.wait_until, t + pause_s)
+        if abs(self.s_plan - self._s_os) < 1.5e-3:
+            self.os_paused = True
+
+    def slow_down(self, factor: float) -> None:
+        """Scale the speed of the coming submovements by ``factor`` (the expert model's floor of 0.5 kept)."""
+        self.speed_factor = max(0.5, self.speed_factor * factor)
+
+    def set_noise_gain(self, gain: float) -> None:
+        """Scale the aim noise (tremor and drift) of the coming steps."""
+        if gain != self.noise_gain:
+            self.noise_gain = gain
+            self.tremor, self.drift = self._noise[0] * gain, self._noise[1] * gain
+
+
+def run_novice_trial(env: CervicalPassageEnv, style: ExpertStyle | str, seed: int, *,
+                     controller: Callable[[NovicePolicy], Callable[[np.ndarray, dict], np.ndarray]] | None = None
+                     ) -> Trajectory:
+    """One novice trial on ``env`` (build it with ``config=novice_config()``), reset with ``seed``; the novice's
+    hand is seeded from ``seed`` too. ``controller(novice)`` may wrap the novice (e.g. a cue follower): it returns
+    the ``(obs, info) -> action`` used instead of the bare novice. The trajectory's metadata names the style."""
+    st = novice_by_name(style) if isinstance(style, str) else style
+    novice = NovicePolicy(env.anatomy, st, env.config, max_trial_s=env.config.max_episode_time_s)
+    novice.reset(np.random.default_rng(seed))
+    act = controller(novice) if controller is not None else (lambda obs, info: novice(obs))
+    obs, info = env.reset(seed=seed)
+    while True:
+        obs, _, terminated, truncated, info = env.step(act(obs, info))
+        if terminated or truncated:
+            break
+    traj = env.trajectory if env.trajectory is not None else env.current_trajectory()
+    traj.metadata.update({"novice": st.name, "novice_seed": seed, "held_out_style": st.name == HELD_OUT_STYLE.name,
+                          "trial_limit_s": env.config.max_episode_time_s})
+    return traj
+
+
+def mean_force_n(traj: Trajectory) -> float:
+    """Mean |F| over the attempt's physics samples (N): F_i divided by its duration (Horeman's "mean force")."""
+    f = np.linalg.norm(traj.force_n, axis=1)
+    return float(f.mean()) if len(f) else math.nan
