@@ -17,13 +17,13 @@ from .config import (
     config_to_toml,
     preset,
 )
-from .policy import PolicyError, TrainedPolicy, load_policy, save_policy
+from .policy import PolicyCritic, PolicyError, TrainedPolicy, load_critic, load_policy, save_policy
 from .sac import SAC
 from .trainer import BatchSchedule, Trainer, TrainingError, TrainResult, episode_seed, load_checkpoint, read_metrics
 
 __all__ = [
-    "PRESETS", "SAC", "Batch", "BatchSchedule", "ConfigError", "PolicyError", "SACConfig", "ScheduleConfig",
-    "TrainConfig", "TrainResult", "TrainedPolicy", "Trainer", "TrainingError", "TransitionBuffer",
-    "config_from_toml", "config_to_toml", "episode_seed", "load_checkpoint", "load_policy", "preset",
-    "read_metrics", "save_policy",
+    "PRESETS", "SAC", "Batch", "BatchSchedule", "ConfigError", "PolicyCritic", "PolicyError", "SACConfig",
+    "ScheduleConfig", "TrainConfig", "TrainResult", "TrainedPolicy", "Trainer", "TrainingError", "TransitionBuffer",
+    "config_from_toml", "config_to_toml", "episode_seed", "load_checkpoint", "load_critic", "load_policy",
+    "preset", "read_metrics", "save_policy",
 ]

@@ -8,8 +8,9 @@ A run folder holds::
     checkpoint.pt      the latest checkpoint (networks, optimiser, replay buffer, every RNG state, counters)
     policy.pt          the actor to use (see :mod:`.policy`): with periodic evaluation (``eval_every``), the one
                        that scored best on it -- success rate, then mean return; the latest of equals --
-                       otherwise the final one
-    last_policy.pt     the final actor (written when evaluation selected an earlier one)
+                       otherwise the final one; with the critic of the same moment and the agent states it had
+                       been trained on (the instructor's critic opinion reads them)
+    last_policy.pt     the final actor and critic (written when evaluation selected an earlier one)
 
 Every file is written atomically. A checkpoint is written every ``checkpoint_every`` episodes and at the end; a
 run killed at any moment resumes from the last one (losing at most one checkpoint interval), and because every
@@ -39,7 +40,7 @@ from ..envs.rollout import run_episode
 from ..envs.settings import env_settings
 from .buffers import Batch, TransitionBuffer
 from .config import TrainConfig, config_from_dict, config_to_dict, config_to_toml
-from .policy import read_versioned, save_policy
+from .policy import critic_state, critic_weights, read_versioned, save_policy
 from .sac import SAC
 
 CHECKPOINT_FORMAT = "hysteroguide-checkpoint"
@@ -134,7 +135,8 @@ class Trainer:
         self.pretrained = False
         self.elapsed_s = 0.0
         self.recent: deque[float] = deque(maxlen=SUCCESS_WINDOW)
-        self.best: dict[str, Any] | None = None  # {"score": [success, return], "episode", "policy"}
+        self.best: dict[str, Any] | None = None  # {"score": [success, return], "episode", "policy", "critic",
+        # "env_steps"} (the last two absent in checkpoints from before issue 10)
         self.eval_history: list[float] = []  # success rate of each periodic evaluation
         self.stopped_early = False
         if checkpoint is not None:
@@ -179,7 +181,8 @@ class Trainer:
             policy_path = self.save_policy(self.run_dir / POLICY_FILE)
             if self.best is not None and self.best["episode"] != self.episode:
                 self.save_policy(self.run_dir / LAST_POLICY_FILE)
-                self.save_policy(policy_path, self.best["policy"], self.best["episode"])
+                self.save_policy(policy_path, self.best["policy"], self.best["episode"], self.best.get("critic"),
+                                 self.best.get("env_steps"))
         finally:
             if self.writer is not None:
                 self.writer.close()
@@ -277,14 +280,27 @@ class Trainer:
         score = [row["eval/success_rate"], row["eval/return_mean"]]
         if self.best is None or score >= self.best["score"]:
             self.best = {"score": score, "episode": self.episode,
-                         "policy": {k: v.detach().clone() for k, v in self.agent.policy.state_dict().items()}}
+                         "policy": {k: v.detach().clone() for k, v in self.agent.policy.state_dict().items()},
+                         "critic": critic_weights(self.agent), "env_steps": self.env_steps}
         row["eval/best_episode"] = self.best["episode"]
 
     def save_policy(self, path: str | Path, weights: dict[str, torch.Tensor] | None = None,
-                    episode: int | None = None) -> Path:
-        """The current actor (or ``weights`` from ``episode``) as a policy file."""
+                    episode: int | None = None, critic: dict[str, Any] | None = None,
+                    env_steps: int | None = None) -> Path:
+        """The current actor and critic (or ``weights`` and ``critic`` from ``episode``, when the agent had taken
+        ``env_steps``) as a policy file. The critic's agent states are the replay buffer's observations up to that
+        moment (exactly those while the buffer has not wrapped; otherwise the buffer as it is). A selected actor
+        from a checkpoint older than issue 10 has no stored critic: it is saved without one."""
         c = self.config.sac
         net = self.agent.policy
+        entry = None
+        if weights is None:
+            entry = critic_state(self.agent, self.replay.obs[:len(self.replay)])
+        elif critic is not None:
+            n = len(self.replay)
+            if env_steps is not None and self.env_steps <= self.replay.capacity:
+                n = min(n, int(env_steps))
+            entry = critic_state(self.agent, self.replay.obs[:n], weights=critic)
         if weights is not None:
             net = copy.deepcopy(net)
             net.load_state_dict(weights)
@@ -294,7 +310,7 @@ class Trainer:
                            info={"preset": self.config.preset, "episode": self.episode if episode is None else
                                  episode, "episodes_trained": self.episode, "seed": self.config.schedule.seed,
                                  "env_steps": self.env_steps, "updates": self.agent.n_updates,
-                                 "selected_by_evaluation": weights is not None})
+                                 "selected_by_evaluation": weights is not None}, critic=entry)
 
     # --- files --------------------------------------------------------------------------------------------
     def _open_run_dir(self, resume: bool) -> dict[str, Any] | None:

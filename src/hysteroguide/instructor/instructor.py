@@ -12,14 +12,19 @@ never drives: the person's action is what the env executes. It returns a frozen 
 - at most one **message** with the rule that fired it (:class:`~.cues.MessageBoard`);
 - the **per-step score** 0-100 (§4.4): for each step feature the person's percentile against the experts in
   the same depth bin; the exceedance above P90 scaled to [0, 1]; 100 (1 - the largest), averaged over 0.2 s,
-  naming the feature that lowered it.
+  naming the feature that lowered it;
+- with ``critic=`` a :class:`~.critic.CriticOpinion`, the **critic's opinion** (§4.4, secondary score): the
+  advantage of the person's action under the agent's critic, its percentile z among the expert cohort's steps at
+  this depth, and whether the out-of-distribution gate says "no opinion" (with the reason). ``show_critic`` is
+  True only in the research view (``research_view=True``) or when the critic passed the five validation tests of
+  §4.4 (``benchmarks/critic_validation.py``; the opinion reads that verdict from its results file, for this
+  critic's weights only). Without a critic ``Guidance.critic`` is None and ``show_critic`` False.
 
 Departures from ``shared/reference/instructor-evidence.md`` §4, and why:
 - the direction cue uses the translation part of the action only; the pitch/yaw part changes where the scope
   points, which the image-plane arrow of the translation already shows while the tip is in the canal;
-- the critic's opinion is not part of this release: it is shown only after the validation tests of §4.4,
-  which need the simulated novice cohort (not built yet). ``Guidance`` has no critic field rather than a
-  placeholder.
+- the critic's opinion is a separate channel beside the expert-band score, never mixed into it: §2 lists why a
+  critic is a poor trainee score by itself (extrapolation, the reward designer's values, privileged state).
 """
 
 from __future__ import annotations
@@ -36,6 +41,7 @@ from ..metrics.motion import IDLE_SPEED_THRESHOLD_M_S
 from ..physics import PHYSICS_DT_S
 from .cohort import ExpertCohort
 from .config import CUE_SETS, InstructorConfig
+from .critic import CriticOpinion, CriticStep
 from .cues import DirectionCue, DirectionFilter, ForceZone, Message, MessageBoard
 from .reference import FEATURES, step_features
 
@@ -68,14 +74,19 @@ class Guidance:
     depth_mm: float
     features: dict[str, float] = field(default_factory=dict)
     percentiles: dict[str, float] = field(default_factory=dict)  # each feature's expert percentile, this step
+    critic: CriticStep | None = None  # the critic's opinion (None: the instructor has no critic)
+    show_critic: bool = False  # research view, or a critic that passed the §4.4 validation
 
 
 class Instructor:
     """Guidance for one trainee attempt at a time; call :meth:`reset` at the start of every attempt."""
 
     def __init__(self, policy: Callable[[np.ndarray], np.ndarray], cohort: ExpertCohort,
-                 config: InstructorConfig | None = None, env_config: EnvConfig | None = None) -> None:
+                 config: InstructorConfig | None = None, env_config: EnvConfig | None = None, *,
+                 critic: CriticOpinion | None = None, research_view: bool = False) -> None:
         self.policy = policy
+        self.critic = critic
+        self.research_view = research_view
         self.cohort = cohort
         self.reference = cohort.reference
         self.anatomy = cohort.anatomy
@@ -175,5 +186,8 @@ class Instructor:
         shows = {"all": (True, True, True), "bandwidth": (True, True, True), "force_only": (True, False, False),
                  "none": (False, False, False)}[self.cues]
         show_dir = shows[1] and (cue.shown or (self.cues == "all" and float(np.linalg.norm(agent[:3])) > 1e-6))
+        opinion = None if self.critic is None else self.critic.step(o, a, depth)
+        show_critic = opinion is not None and (self.research_view or self.critic.validated)
         return Guidance(t, self.cues, force, zone, self.zone.thresholds(green_max)[0], shows[0], cue, show_dir,
-                        message, new, shows[2] and message is not None, score, band, cause, depth, f, pct)
+                        message, new, shows[2] and message is not None, score, band, cause, depth, f, pct,
+                        opinion, show_critic)
