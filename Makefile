@@ -5,7 +5,7 @@ BIN    := $(VENV)/bin
 STAMP  := $(VENV)/.installed
 OUT    ?= demo-output
 
-.PHONY: setup test demo bench lint clean
+.PHONY: setup test demo bench lint clean browser web trainer
 
 $(BIN)/python:
 	$(PYTHON) -m venv $(VENV) || python3 -m venv $(VENV)
@@ -19,8 +19,23 @@ $(STAMP): $(BIN)/python pyproject.toml
 
 setup: $(STAMP)
 
-test: $(STAMP)
+test: $(STAMP) browser
 	$(BIN)/python -m pytest -q
+
+# The browser tests drive Debian's chromium through Playwright (never 'playwright install', which downloads
+# browsers). Installed here when missing and apt is usable (root); otherwise those tests skip and say why.
+browser:
+	@command -v chromium >/dev/null 2>&1 || { [ "$$(id -u)" = 0 ] && command -v apt-get >/dev/null 2>&1 && \
+	  (apt-get install -y -q chromium >/dev/null 2>&1 || (apt-get update -q >/dev/null 2>&1 && \
+	   apt-get install -y -q chromium >/dev/null 2>&1)) || echo "chromium not installed: the browser tests will skip"; }
+
+# The web trainer on the bundled default anatomy (the agent and the expert cohort come from the cache, made once).
+trainer: $(STAMP)
+	$(BIN)/hysteroguide trainer
+
+# Rebuild the page's bundle (committed as package data) from the lock file; needs node and npm.
+web:
+	cd src/hysteroguide/app/web && npm ci --no-audit --no-fund && npm run build
 
 # The main job on the bundled default anatomy: expert cohort, fast SAC training, evaluation, report
 # (about 33 min on 2 cores; 22 min once the expert cohort is cached).
