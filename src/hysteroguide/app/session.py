@@ -91,6 +91,7 @@ class Resources:
     instructor_config: InstructorConfig = field(default_factory=InstructorConfig)
     schedule: FadingSchedule = field(default_factory=FadingSchedule)
     pool: EnvPool | None = None
+    critic: Any = None  # instructor.critic.CriticOpinion, or None (then the research view has no critic)
 
     def __post_init__(self) -> None:
         if self.pool is None:
@@ -243,7 +244,8 @@ class TraineeSession:
                                      description=f"attempts of trainee {folder} in the hysteroguide web trainer "
                                      "(a person, not the synthetic cohort)", algorithm_name="human")
         instructor = Instructor(self.res.policy, self.res.cohort, self.res.instructor_config,
-                                env_config=self.res.env_config)
+                                env_config=self.res.env_config, critic=self.res.critic,
+                                research_view=msg.view == "research")
         self.trainee = folder
         trial = Trial(env, instructor, number=number, cues=cues, sink=dataset, view=msg.view,
                       ghost_policy=self.res.policy,

@@ -11,6 +11,7 @@ dataset; the finished Trajectory is assessed against the expert cohort like any 
 
 from __future__ import annotations
 
+import dataclasses
 import math
 import time
 from collections.abc import Callable
@@ -168,9 +169,8 @@ def guidance_header(g: Guidance | None, *, research: bool = False) -> dict[str, 
                     if g.show_message and g.message is not None else None),
         "score": g.score, "score_band": g.score_band, "score_cause": g.score_cause, "depth_mm": g.depth_mm,
     }
-    critic = getattr(g, "critic", None)
-    if critic is not None and (research or getattr(g, "show_critic", False)):
-        out["critic"] = critic.to_dict() if hasattr(critic, "to_dict") else dict(vars(critic))
+    if g.critic is not None and g.show_critic:  # research view, or a critic that passed its validation
+        out["critic"] = dataclasses.asdict(g.critic)
     if research:
         out["features"] = dict(g.features)
         out["percentiles"] = dict(g.percentiles)

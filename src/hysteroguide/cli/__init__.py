@@ -12,7 +12,7 @@ from __future__ import annotations
 import typer
 
 from .. import __version__
-from . import anatomy, assess, demos, evaluate, reproduce, simulate, train
+from . import anatomy, assess, demos, evaluate, reproduce, simulate, train, trainer
 from ._common import console, fail, load_params
 
 app = typer.Typer(
@@ -37,6 +37,7 @@ app.command()(evaluate.play)
 app.command()(evaluate.evaluate)
 app.command()(reproduce.reproduce)
 app.command("assess")(assess.assess_cmd)
+app.command()(trainer.trainer)
 
 
 def main() -> None:  # pragma: no cover - console entry point
