@@ -41,7 +41,7 @@ class ProtocolError(ValueError):
 
 
 class _Msg(BaseModel):
-    model_config = ConfigDict(extra="forbid", allow_inf_nan=False)
+    model_config = ConfigDict(extra="forbid", allow_inf_nan=False, strict=True)
 
 
 Axis = Annotated[float, Field(ge=-1.0, le=1.0, allow_inf_nan=False)]
