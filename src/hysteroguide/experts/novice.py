@@ -194,6 +194,17 @@ class NovicePolicy(ExpertPolicy):
         """Scale the speed of the coming submovements by ``factor`` (the expert model's floor of 0.5 kept)."""
         self.speed_factor = max(0.5, self.speed_factor * factor)
 
+    def absorb_shift(self, ds_m: float, world_shift_m: np.ndarray) -> None:
+        """Accept a displacement made outside the novice's own plan (e.g. following a cue): its plan moves by
+        ``ds_m`` of arc length and its idea of the commanded tip by ``world_shift_m``, so it neither undoes nor
+        repeats it."""
+        if self.segment is not None:
+            s0, s1, t0, dur = self.segment
+            self.segment = (max(s0 + ds_m, 0.0), min(max(s1 + ds_m, 0.0), self._s_end), t0, dur)
+        self.s_plan = min(max(self.s_plan + ds_m, 0.0), self._s_end)
+        if self.cmd is not None:
+            self.cmd = self.cmd + np.concatenate([np.asarray(world_shift_m, dtype=float), [0.0, 0.0]])
+
     def set_noise_gain(self, gain: float) -> None:
         """Scale the aim noise (tremor and drift) of the coming steps."""
         if gain != self.noise_gain:
@@ -226,3 +237,68 @@ def mean_force_n(traj: Trajectory) -> float:
     """Mean |F| over the attempt's physics samples (N): F_i divided by its duration (Horeman's "mean force")."""
     f = np.linalg.norm(traj.force_n, axis=1)
     return float(f.mean()) if len(f) else math.nan
+
+
+# --- calibration against the expert cohort ------------------------------------------------------------------------
+CALIBRATION_METRICS = ("execution_time_s", "max_force_N", "mean_force_N", "integral_force_Ns")
+
+
+def calibration_seed(style_index: int, trial: int) -> int:
+    """Reset seeds of the calibration trials: from the tuning range of the study (index = 4 × trial + style), so
+    they never coincide with a held-out novice."""
+    return novice_seed(0, len(NOVICE_STYLES) * trial + style_index)
+
+
+def trial_row(traj: Trajectory) -> dict[str, float | str | bool]:
+    """The calibration metrics of one trial (t_e NaN when it failed)."""
+    duration = float(traj.time_s[-1] - traj.time_s[0])
+    f = np.linalg.norm(traj.force_n, axis=1)
+    return {"style": str(traj.metadata.get("novice", "?")), "outcome": traj.outcome, "success": traj.success,
+            "execution_time_s": duration if traj.success else math.nan, "max_force_N": float(f.max()),
+            "mean_force_N": mean_force_n(traj), "integral_force_Ns": float(np.sum(f) * traj.dt)}
+
+
+def novice_ratios(novice_rows: list[dict], expert_rows: list[dict]) -> dict[str, float]:
+    """Novice-cohort median / expert-cohort median of each calibration metric (t_e over successful trials)."""
+    out = {}
+    for k in CALIBRATION_METRICS:
+        a = np.array([r[k] for r in novice_rows], dtype=float)
+        b = np.array([r[k] for r in expert_rows], dtype=float)
+        a, b = a[np.isfinite(a)], b[np.isfinite(b)]
+        out[k] = float(np.median(a) / np.median(b)) if len(a) and len(b) else math.nan
+    return out
+
+
+def _main(argv: list[str] | None = None) -> None:  # pragma: no cover - a measurement, run by hand
+    import argparse
+    import json
+
+    from .._io import write_json
+    from ..anatomy import AnatomyParams
+    from ..datasets import dataset_dir, load_demos
+    from .generate import default_demos_root
+
+    ap = argparse.ArgumentParser(description="Measure the novice/expert ratios on the default anatomy.")
+    ap.add_argument("--trials", type=int, default=3, help="trials per tuned novice style")
+    ap.add_argument("--out", default="novice-calibration.json", help="JSON file with every trial and the ratios")
+    args = ap.parse_args(argv)
+    params = AnatomyParams()
+    env = CervicalPassageEnv(params, config=novice_config())
+    rows = []
+    for trial in range(args.trials):
+        for i, style in enumerate(NOVICE_STYLES):
+            rows.append(trial_row(run_novice_trial(env, style, calibration_seed(i, trial))))
+            print(json.dumps(rows[-1]), flush=True)
+    root = default_demos_root(params)
+    write_json(args.out, {"novices": rows})
+    if not dataset_dir(root).is_dir():
+        print(f"the default expert cohort is not cached ({root}); novice trials written to {args.out}")
+        return
+    experts = [trial_row(t) for t in load_demos(root).trajectories()]
+    ratios = novice_ratios(rows, experts)
+    write_json(args.out, {"ratios": ratios, "novices": rows, "experts": experts})
+    print(json.dumps(ratios, indent=1))
+
+
+if __name__ == "__main__":  # pragma: no cover
+    _main()

@@ -1,0 +1,366 @@
+"""The instructor's evaluation on simulated novices: paired arms on the same novice seeds (§4.6 of
+``shared/reference/instructor-evidence.md``), the expert cohort as reference.
+
+Every novice (a style of :mod:`hysteroguide.experts.novice` and a seed) makes one attempt in every arm —
+``none``, ``direction``, ``force``, ``full``, ``sham``, ``oracle`` (:mod:`.follower`) — from the same env start
+with the same hand (the novice's generator and the follower's generator are seeded per novice, identically in
+every arm; common random numbers). Arms are compared with the paired no-cue attempt of the same novice:
+
+- ``median_pct``: the median over novices of 100 (x_arm − x_none) / x_none (negative = lower), ``ci95`` its
+  percentile bootstrap over novices (2000 resamples), ``p`` the two-sided Wilcoxon signed-rank test of
+  x_arm − x_none, ``rank_biserial`` the matched-pairs rank-biserial correlation (W+ − W−)/(W+ + W−);
+- t_e only over novices who succeeded in both attempts (a failed attempt has none); the force metrics over all.
+
+**Seeds.** Novice ``i`` of a study seeded ``S`` has the reset seed :func:`~hysteroguide.experts.novice.novice_seed`
+(S, index) with index = ``TUNE_INDEX_START + i`` (0, 1, …) for *tuning* runs (``held_out=False``, the four tuned
+styles only) and ``HELD_OUT_INDEX_START + i`` (1 000 000, 1 000 001, …) for the *reported* held-out runs (all
+five styles in turn, the held-out style included). The two ranges never meet for fewer than 10⁶ novices.
+
+The study runs in worker processes (default 2, one torch thread each); each job is one novice in one arm (the
+no-cue and the sham attempt of a novice form one job, since the sham replays the no-cue trial's light).
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import math
+import os
+import time
+from collections.abc import Callable, Sequence
+from concurrent.futures import ProcessPoolExecutor
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+from scipy.stats import mannwhitneyu, wilcoxon
+
+from ..anatomy import AnatomyParams
+from ..metrics import PAPER_METRICS, attempt_metrics
+from .follower import ARMS, CueFollower, FollowerConfig
+
+TUNE_INDEX_START = 0
+HELD_OUT_INDEX_START = 1_000_000
+BOOTSTRAP_RESAMPLES = 2000
+STOP_FORCE_N = 3.0  # §4.7 "time above 3 N −50 %": the amber/red boundary (InstructorConfig.amber_max_n) [E]
+JOB_ARMS = (("none", "sham"), ("direction",), ("force",), ("full",), ("oracle",))  # one job each, per novice
+
+# §4.7 goals [E]: full vs none
+GOALS = {"integral_force_Ns": -30.0, "execution_time_s": -20.0, "max_force_N": 5.0, "sham_band_pct": 5.0}
+
+
+class StudyError(ValueError):
+    """Bad input to the study (the message names it)."""
+
+
+@dataclass(frozen=True)
+class StudyConfig:
+    """One instructor study."""
+
+    n_novices: int = 20
+    seed: int = 0
+    held_out: bool = True  # report on the held-out seeds and styles; False: the tuning seeds (tuned styles only)
+    arms: tuple[str, ...] = ARMS
+    follower: FollowerConfig = field(default_factory=FollowerConfig)
+    workers: int = 2
+    bootstrap_resamples: int = BOOTSTRAP_RESAMPLES
+
+    def __post_init__(self) -> None:
+        if not isinstance(self.n_novices, int) or not 1 <= self.n_novices < HELD_OUT_INDEX_START:
+            raise StudyError(f"n_novices={self.n_novices!r} must be an integer in [1, {HELD_OUT_INDEX_START - 1}]")
+        if not set(self.arms) <= set(ARMS) or "none" not in self.arms:
+            raise StudyError(f"arms={self.arms!r} must be among {', '.join(ARMS)} and include 'none'")
+        if not isinstance(self.workers, int) or self.workers < 1:
+            raise StudyError(f"workers={self.workers!r} must be an integer >= 1")
+
+    def novices(self) -> list[tuple[int, str, int]]:
+        """(index, style name, reset seed) of every novice of the study."""
+        from ..experts.novice import ALL_NOVICE_STYLES, NOVICE_STYLES, novice_seed
+
+        styles = ALL_NOVICE_STYLES if self.held_out else NOVICE_STYLES
+        start = HELD_OUT_INDEX_START if self.held_out else TUNE_INDEX_START
+        return [(start + i, styles[i % len(styles)].name, novice_seed(self.seed, start + i))
+                for i in range(self.n_novices)]
+
+
+# --- one attempt -------------------------------------------------------------------------------------------------
+@dataclass
+class _Worker:
+    env: Any
+    instructor: Any
+    agent: Any
+    anatomy_params: AnatomyParams
+
+
+_worker: _Worker | None = None
+
+
+def _init_worker(params: AnatomyParams, policy_path: str, demos_root: str) -> None:
+    global _worker
+    import torch
+
+    from ..agents import load_policy
+    from ..envs.cervical_passage import CervicalPassageEnv
+    from ..experts.novice import novice_config
+    from ..instructor import ExpertCohort, Instructor
+
+    torch.set_num_threads(1)
+    env = CervicalPassageEnv(params, config=novice_config())
+    agent = load_policy(policy_path)
+    agent.check_env(env)
+    cohort = ExpertCohort.from_demos(demos_root)
+    _worker = _Worker(env, Instructor(agent, cohort), agent, params)
+
+
+def _follower_rng(seed: int, index: int) -> np.random.Generator:
+    return np.random.default_rng(np.random.SeedSequence([seed, index, 0xF011]))
+
+
+def run_arm(env, instructor, agent, style: str, novice_seed: int, follower_seed: int, study_seed: int, arm: str,
+            config: FollowerConfig, sham_source=None) -> tuple[Any, CueFollower]:
+    """One novice attempt in one arm: its Trajectory and the follower (its cue events, silent record)."""
+    from ..experts.novice import run_novice_trial
+
+    holder: dict[str, CueFollower] = {}
+
+    def controller(novice):
+        f = CueFollower(novice, arm, _follower_rng(study_seed, follower_seed), instructor=instructor
+                        if arm != "oracle" else None, agent=agent, config=config, sham_source=sham_source)
+        holder["f"] = f
+        return f
+
+    traj = run_novice_trial(env, style, novice_seed, controller=controller)
+    return traj, holder["f"]
+
+
+def _attempt_row(traj, follower: CueFollower, arm: str) -> dict[str, Any]:
+    m = attempt_metrics(traj)
+    f = np.linalg.norm(traj.force_n, axis=1)
+    dt = float(np.median(np.diff(traj.time_s))) if traj.n_steps > 1 else 0.0
+    duration = float(traj.time_s[-1] - traj.time_s[0]) if traj.n_steps > 1 else 0.0
+    events = follower.events
+    messages = [e for e in events if e["kind"] not in ("arrow", "light")]
+    return {"arm": arm, "outcome": traj.outcome, "success": bool(m.success),
+            **{k: getattr(m, k) for k in PAPER_METRICS},
+            "time_above_3n_s": float(np.sum(f > STOP_FORCE_N) * dt), "duration_s": duration,
+            "idle_time_s": m.idle_time_s, "path_length_mm": m.path_length_mm,
+            "cue_episodes": len(events), "complied": int(sum(e["complied"] for e in events)),
+            "messages": len(messages), "arrow_episodes": sum(e["kind"] == "arrow" for e in events),
+            "light_episodes": sum(e["kind"] == "light" for e in events)}
+
+
+def _job(index: int, style: str, novice_seed: int, study_seed: int, arms: tuple[str, ...],
+         config: FollowerConfig) -> list[dict[str, Any]]:
+    w = _worker
+    assert w is not None, "worker not initialised"
+    rows, silent = [], None
+    for arm in arms:
+        traj, fol = run_arm(w.env, w.instructor, w.agent, style, novice_seed, index, study_seed, arm, config,
+                            sham_source=silent)
+        if arm == "none":
+            silent = fol.silent_record()
+        rows.append({"index": index, "style": style, "seed": novice_seed, **_attempt_row(traj, fol, arm)})
+    return rows
+
+
+# --- statistics ----------------------------------------------------------------------------------------------------
+def paired_change(none: Sequence[float], arm: Sequence[float], rng: np.random.Generator,
+                  resamples: int = BOOTSTRAP_RESAMPLES) -> dict[str, Any]:
+    """Median paired % change of ``arm`` against ``none`` with a bootstrap 95 % CI, Wilcoxon p, rank-biserial."""
+    x, y = np.asarray(none, dtype=float), np.asarray(arm, dtype=float)
+    ok = np.isfinite(x) & np.isfinite(y) & (x > 0)
+    x, y = x[ok], y[ok]
+    n = len(x)
+    if n == 0:
+        return {"median_pct": math.nan, "ci95": [math.nan, math.nan], "p": math.nan, "rank_biserial": math.nan,
+                "n": 0}
+    pct = 100.0 * (y - x) / x
+    med = float(np.median(pct))
+    boot = np.median(pct[rng.integers(0, n, size=(resamples, n))], axis=1)
+    lo, hi = np.percentile(boot, [2.5, 97.5])
+    d = y - x
+    nz = d[d != 0]
+    if len(nz) == 0:
+        p, r = 1.0, 0.0
+    else:
+        p = float(wilcoxon(nz, zero_method="wilcox").pvalue) if len(nz) >= 1 else 1.0
+        ranks = _ranks(np.abs(nz))
+        w_pos, w_neg = float(ranks[nz > 0].sum()), float(ranks[nz < 0].sum())
+        r = (w_pos - w_neg) / (w_pos + w_neg)
+    return {"median_pct": med, "ci95": [float(lo), float(hi)], "p": p, "rank_biserial": float(r), "n": n}
+
+
+def unpaired_change(none: Sequence[float], other: Sequence[float], rng: np.random.Generator,
+                    resamples: int = BOOTSTRAP_RESAMPLES) -> dict[str, Any]:
+    """% change of ``other``'s median against ``none``'s (independent groups): bootstrap CI, Mann-Whitney p and
+    rank-biserial r = 2U/(n1 n2) − 1 (negative: ``other`` lower)."""
+    x, y = np.asarray(none, dtype=float), np.asarray(other, dtype=float)
+    x, y = x[np.isfinite(x)], y[np.isfinite(y)]
+    if len(x) == 0 or len(y) == 0 or np.median(x) == 0:
+        return {"median_pct": math.nan, "ci95": [math.nan, math.nan], "p": math.nan, "rank_biserial": math.nan,
+                "n": 0, "paired": False}
+    med = 100.0 * (np.median(y) - np.median(x)) / np.median(x)
+    bx = np.median(x[rng.integers(0, len(x), size=(resamples, len(x)))], axis=1)
+    by = np.median(y[rng.integers(0, len(y), size=(resamples, len(y)))], axis=1)
+    lo, hi = np.percentile(100.0 * (by - bx) / bx, [2.5, 97.5])
+    res = mannwhitneyu(y, x, alternative="two-sided")
+    return {"median_pct": float(med), "ci95": [float(lo), float(hi)], "p": float(res.pvalue),
+            "rank_biserial": float(2.0 * res.statistic / (len(x) * len(y)) - 1.0), "n": int(len(y)), "paired": False}
+
+
+def _ranks(v: np.ndarray) -> np.ndarray:
+    from scipy.stats import rankdata
+
+    return rankdata(v)
+
+
+def _median(values: Sequence[float]) -> float:
+    x = np.asarray(values, dtype=float)
+    x = x[np.isfinite(x)]
+    return float(np.median(x)) if len(x) else math.nan
+
+
+def summarise(rows: list[dict[str, Any]], expert_metrics: list[Any], config: StudyConfig,
+              metrics: Sequence[str] = (*PAPER_METRICS, "time_above_3n_s")) -> dict[str, Any]:
+    """The ``arms`` block of results.json (and the goals) from every attempt's row."""
+    rng = np.random.default_rng(np.random.SeedSequence([config.seed, 0xB007]))
+    by_arm: dict[str, dict[int, dict[str, Any]]] = {}
+    for r in rows:
+        by_arm.setdefault(r["arm"], {})[r["index"]] = r
+    none = by_arm["none"]
+    order = sorted(none)
+    arms: dict[str, Any] = {}
+    for arm in config.arms:
+        got = by_arm.get(arm, {})
+        paired = [i for i in order if i in got]
+        block: dict[str, Any] = {
+            "n": len(paired),
+            "success_rate": float(np.mean([got[i]["success"] for i in paired])) if paired else math.nan,
+            "median": {k: _median([got[i][k] for i in paired]) for k in metrics},
+            "change_vs_none": {},
+            "cue_episodes_per_min": _median([60.0 * got[i]["cue_episodes"] / max(got[i]["duration_s"], 1e-9)
+                                             for i in paired]),
+            "messages_per_5s": float(np.mean([5.0 * got[i]["messages"] / max(got[i]["duration_s"], 1e-9)
+                                              for i in paired])) if paired else math.nan,
+        }
+        if arm != "none":
+            for k in metrics:
+                xs = [none[i][k] if (k != "execution_time_s" or (none[i]["success"] and got[i]["success"]))
+                      else math.nan for i in paired]
+                ys = [got[i][k] if (k != "execution_time_s" or (none[i]["success"] and got[i]["success"]))
+                      else math.nan for i in paired]
+                block["change_vs_none"][k] = paired_change(xs, ys, rng, config.bootstrap_resamples)
+        arms[arm] = block
+    # the expert cohort (independent of the novices: unpaired)
+    ex = {k: [float(getattr(m, k)) for m in expert_metrics] for k in PAPER_METRICS}
+    arms["experts"] = {
+        "n": len(expert_metrics), "success_rate": float(np.mean([m.success for m in expert_metrics])),
+        "median": {k: _median(ex[k]) for k in PAPER_METRICS},
+        "change_vs_none": {k: unpaired_change([none[i][k] for i in order], ex[k], rng, config.bootstrap_resamples)
+                           for k in PAPER_METRICS},
+    }
+    return arms
+
+
+def goals(arms: dict[str, Any]) -> dict[str, Any]:
+    """§4.7's goals, measured: each with its figure and whether it was met."""
+    out: dict[str, Any] = {}
+    full = arms.get("full", {}).get("change_vs_none", {})
+    none = arms["none"]
+    if full:
+        fi, te, fm = full["integral_force_Ns"], full["execution_time_s"], full["max_force_N"]
+        out["full_integral_force_-30pct"] = {"median_pct": fi["median_pct"], "ci95": fi["ci95"],
+                                             "met": bool(fi["median_pct"] <= GOALS["integral_force_Ns"])}
+        out["full_execution_time_-20pct"] = {"median_pct": te["median_pct"], "ci95": te["ci95"],
+                                             "met": bool(te["median_pct"] <= GOALS["execution_time_s"])}
+        out["full_max_force_not_worse"] = {"median_pct": fm["median_pct"], "ci95": fm["ci95"],
+                                           "met": bool(fm["median_pct"] <= GOALS["max_force_N"])}
+        out["full_success_not_lower"] = {"full": arms["full"]["success_rate"], "none": none["success_rate"],
+                                         "met": bool(arms["full"]["success_rate"] >= none["success_rate"])}
+        ta = full.get("time_above_3n_s")
+        if ta is not None:
+            out["full_time_above_3N_-50pct"] = {"median_pct": ta["median_pct"], "ci95": ta["ci95"],
+                                                "met": bool(np.isfinite(ta["median_pct"]) and ta["median_pct"] <= -50)}
+        g_none, g_full = none["median"]["integral_force_Ns"], arms["full"]["median"]["integral_force_Ns"]
+        g_exp = arms["experts"]["median"]["integral_force_Ns"]
+        out["gap_closure_integral_force"] = ((g_none - g_full) / (g_none - g_exp)
+                                             if np.isfinite(g_exp) and g_none != g_exp else math.nan)
+    sham = arms.get("sham", {}).get("change_vs_none", {})
+    if sham:
+        band = GOALS["sham_band_pct"]
+        for k in ("integral_force_Ns", "execution_time_s"):
+            out[f"sham_{k}_within_5pct"] = {"median_pct": sham[k]["median_pct"], "ci95": sham[k]["ci95"],
+                                            "met": bool(abs(sham[k]["median_pct"]) <= band)}
+    return out
+
+
+# --- the study -------------------------------------------------------------------------------------------------------
+def run_study(config: StudyConfig, *, policy_path: str | Path, demos_root: str | Path,
+              anatomy: AnatomyParams | None = None,
+              progress: Callable[[int, int, dict[str, Any]], None] | None = None) -> dict[str, Any]:
+    """Run every (novice, arm) attempt and return the contents of results.json (with ``attempts``: every row)."""
+    from ..datasets import load_demos
+
+    params = anatomy or AnatomyParams()
+    t0 = time.perf_counter()
+    novices = config.novices()
+    jobs = []
+    for index, style, seed in novices:
+        for group in JOB_ARMS:
+            arms = tuple(a for a in group if a in config.arms)
+            if arms:
+                jobs.append((index, style, seed, config.seed, arms, config.follower))
+    total = sum(len(j[4]) for j in jobs)
+    # the longer arms first so that the workers finish together (the oracle's attempts are short)
+    jobs.sort(key=lambda j: (j[4][0] == "oracle", -len(j[4])))
+    rows: list[dict[str, Any]] = []
+    done = 0
+    workers = min(config.workers, len(jobs), os.cpu_count() or 1)
+    init = (params, str(policy_path), str(demos_root))
+    if workers <= 1:
+        _init_worker(*init)
+        results = (_job(*j) for j in jobs)
+        for res in results:
+            rows.extend(res)
+            done += len(res)
+            if progress is not None:
+                progress(done, total, res[-1])
+    else:
+        with ProcessPoolExecutor(max_workers=workers, initializer=_init_worker, initargs=init) as pool:
+            futures = [pool.submit(_job, *j) for j in jobs]
+            from concurrent.futures import as_completed
+
+            for fut in as_completed(futures):
+                res = fut.result()
+                rows.extend(res)
+                done += len(res)
+                if progress is not None:
+                    progress(done, total, res[-1])
+    rows.sort(key=lambda r: (r["index"], config.arms.index(r["arm"])))
+    experts = [attempt_metrics(t) for t in load_demos(demos_root).trajectories()]
+    arms = summarise(rows, experts, config)
+    by_style: dict[str, dict[str, Any]] = {}
+    for style in sorted({r["style"] for r in rows}):
+        sub = [r for r in rows if r["style"] == style]
+        by_style[style] = {arm: {"n": sum(r["arm"] == arm for r in sub),
+                                 "median": {k: _median([r[k] for r in sub if r["arm"] == arm]) for k in PAPER_METRICS}}
+                           for arm in config.arms}
+    return {
+        "arms": arms,
+        "goals": goals(arms),
+        "n_novices": config.n_novices,
+        "seeds": [s for _, _, s in novices],
+        "novices": [{"index": i, "style": st, "seed": s} for i, st, s in novices],
+        "held_out": config.held_out,
+        "seed_ranges": {"tune_index_start": TUNE_INDEX_START, "held_out_index_start": HELD_OUT_INDEX_START,
+                        "index": f"novice_seed(study seed, index); index = "
+                                 f"{HELD_OUT_INDEX_START if config.held_out else TUNE_INDEX_START} + i"},
+        "per_style": by_style,
+        "study_seed": config.seed,
+        "follower": dataclasses.asdict(config.follower),
+        "policy": str(policy_path),
+        "experts": str(demos_root),
+        "anatomy": params.to_dict(),
+        "attempts": rows,
+        "timings": {"total_s": time.perf_counter() - t0, "workers": workers},
+    }
