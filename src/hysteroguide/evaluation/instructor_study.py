@@ -39,6 +39,7 @@ from ..anatomy import AnatomyParams
 from ..metrics import PAPER_METRICS, attempt_metrics
 from .follower import ARMS, CueFollower, FollowerConfig
 
+DEFAULT_NOVICES = 20  # the default study (hysteroguide instructor evaluate with no options)
 TUNE_INDEX_START = 0
 HELD_OUT_INDEX_START = 1_000_000
 BOOTSTRAP_RESAMPLES = 2000
@@ -57,7 +58,7 @@ class StudyError(ValueError):
 class StudyConfig:
     """One instructor study."""
 
-    n_novices: int = 20
+    n_novices: int = DEFAULT_NOVICES
     seed: int = 0
     held_out: bool = True  # report on the held-out seeds and styles; False: the tuning seeds (tuned styles only)
     arms: tuple[str, ...] = ARMS
@@ -362,5 +363,6 @@ def run_study(config: StudyConfig, *, policy_path: str | Path, demos_root: str |
         "experts": str(demos_root),
         "anatomy": params.to_dict(),
         "attempts": rows,
+        "expert_values": {k: [float(getattr(m, k)) for m in experts] for k in PAPER_METRICS},
         "timings": {"total_s": time.perf_counter() - t0, "workers": workers},
     }

@@ -1,0 +1,146 @@
+"""``hysteroguide instructor``: the virtual instructor's evaluation on simulated novices."""
+
+from __future__ import annotations
+
+from pathlib import Path
+from typing import Annotated
+
+import typer
+
+from ._common import OutOpt, build, console, fail, progress_bar
+
+instructor_app = typer.Typer(no_args_is_help=True, help="The virtual instructor: its evaluation on simulated novices.")
+
+MAX_NOVICES = 10_000
+
+
+@instructor_app.command("evaluate")
+def evaluate_cmd(
+    out: OutOpt,
+    novices: Annotated[int | None, typer.Option(help="Novices (each makes one attempt per arm); default: the "
+                                                     "default study's.")] = None,
+    seed: Annotated[int, typer.Option(help="Study seed (which novices).")] = 0,
+    policy: Annotated[Path | None, typer.Option(help="The agent's policy file; default: the cached fast preset "
+                                                     "(trained once if missing).")] = None,
+    experts: Annotated[Path | None, typer.Option(help="Expert dataset ('demos generate --out'); default: the "
+                                                      "cached default cohort.")] = None,
+    json_path: Annotated[Path | None, typer.Option("--json", help="Also write results.json here.")] = None,
+    tune: Annotated[bool, typer.Option("--tune", help="Run on the tuning seeds and styles instead of the held-out "
+                                                      "ones (for development; not a result).")] = False,
+    workers: Annotated[int, typer.Option(help="Worker processes.")] = 2,
+) -> None:
+    """Paired arms none / direction / force / full / sham / oracle on the same novices, the experts as reference:
+    DIR/results.json and DIR/report.html."""
+    from ..evaluation.instructor_study import DEFAULT_NOVICES, StudyConfig, StudyError
+
+    n = DEFAULT_NOVICES if novices is None else novices
+    if not 1 <= n <= MAX_NOVICES:
+        fail(f"--novices {novices} must be in [1, {MAX_NOVICES}]")
+    if not 1 <= workers <= 64:
+        fail(f"--workers {workers} must be in [1, 64]")
+    if out.exists() and (not out.is_dir() or any(out.iterdir())):
+        fail(f"--out {out}: already holds files; choose a new folder (nothing was changed)")
+    if json_path is not None and json_path.exists() and json_path.is_dir():
+        fail(f"--json {json_path}: is a folder")
+    try:
+        config = StudyConfig(n_novices=n, seed=seed, held_out=not tune, workers=workers)
+    except StudyError as exc:
+        fail(str(exc))
+    from ..anatomy import AnatomyError, AnatomyParams
+    from ..instructor import CohortError, ExpertCohort
+
+    if experts is None:
+        from ..experts.generate import default_demos, default_demos_root
+
+        params = AnatomyParams()
+        if not default_demos_root(params).exists():
+            console.print("No --experts given: generating the default expert cohort once into the cache …")
+            build(params)
+            with progress_bar() as bar:
+                task = bar.add_task("expert trials", total=25)
+                experts = default_demos(params, progress=lambda ep: bar.update(task, advance=1))
+        else:
+            experts = default_demos_root(params)
+    try:
+        cohort = ExpertCohort.from_demos(experts)
+    except (CohortError, AnatomyError) as exc:
+        fail(f"--experts {experts}: {exc}")
+    params = cohort.anatomy.params
+    if policy is None:
+        policy = _default_policy(params)
+    _check_policy(policy, params)
+
+    from .._io import write_json
+    from ..evaluation.instructor_study import run_study
+    from ..report.instructor_study import write_study_report
+
+    with progress_bar() as bar:
+        task = bar.add_task("novice attempts", total=n * len(config.arms))
+
+        def on_attempt(done: int, total: int, row: dict) -> None:
+            bar.update(task, completed=done, description=f"{row['style']} #{row['index']} {row['arm']}: "
+                                                         f"{row['outcome']}")
+
+        results = run_study(config, policy_path=policy, demos_root=experts, anatomy=params, progress=on_attempt)
+    out.mkdir(parents=True, exist_ok=True)
+    write_json(out / "results.json", results)
+    t = results["timings"]["total_s"]
+    write_study_report(results, out, {"novices": n, "seed": seed, "held out": not tune, "policy": str(policy),
+                                      "experts": str(experts), "workers": results["timings"]["workers"],
+                                      "wall time": f"{t / 60:.1f} min"})
+    if json_path is not None:
+        write_json(json_path, results)
+    _print(results)
+    console.print(f"wrote {out}/results.json and report.html ({t / 60:.1f} min)")
+
+
+def _default_policy(params):
+    from ..evaluation.defaults import default_policy, default_policy_path
+
+    path = default_policy_path(params)
+    if path.is_file():
+        return path
+    console.print(f"No --policy given: training the fast preset once into {path.parent} …")
+    build(params)
+    with progress_bar() as bar:
+        task = bar.add_task("training (fast preset)", total=None)
+
+        def on(stage: str, info: dict) -> None:
+            if stage == "episode":
+                bar.update(task, total=info["total"], completed=info["episode"], description="training episodes")
+            elif stage == "cohort":
+                bar.update(task, description=f"expert cohort: {info['expert']} #{info['trial']}")
+
+        return default_policy(params, progress=on)
+
+
+def _check_policy(path: Path, params) -> None:
+    from ..agents import PolicyError, load_policy
+    from ..envs.cervical_passage import CervicalPassageEnv
+
+    try:
+        load_policy(path).check_env(CervicalPassageEnv(params))
+    except PolicyError as exc:
+        fail(str(exc))
+
+
+def _print(results: dict) -> None:
+    from rich.table import Table
+
+    table = Table("arm", "success", "F_max (N)", "F_i (N·s)", "t_e (s)", "ΔF_i vs none", "Δt_e vs none",
+                  title=f"{results['n_novices']} novices ({'held-out' if results['held_out'] else 'tuning'} seeds)")
+    for arm, b in results["arms"].items():
+        c = b.get("change_vs_none", {})
+
+        def pct(k: str, c=c) -> str:
+            v = c.get(k, {}).get("median_pct")
+            return "" if v is None else f"{v:+.1f} %"
+
+        table.add_row(arm, f"{100 * b['success_rate']:.0f} %", f"{b['median']['max_force_N']:.2f}",
+                      f"{b['median']['integral_force_Ns']:.1f}", f"{b['median']['execution_time_s']:.1f}",
+                      pct("integral_force_Ns"), pct("execution_time_s"))
+    console.print(table)
+    for name, g in results["goals"].items():
+        if isinstance(g, dict):
+            console.print(f"goal {name}: {'met' if g['met'] else 'missed'} "
+                          f"({g.get('median_pct', g.get('full')):.3g})")
