@@ -1,0 +1,153 @@
+"""The web trainer in a real browser: Debian's Chromium driven by Playwright (``executable_path``; never
+``playwright install``). The server runs on 127.0.0.1 on a free port, on the small anatomy with the scripted
+agent. Set ``HYSTEROGUIDE_SCREENSHOTS=DIR`` to keep the screenshots (the README's come from here)."""
+
+from __future__ import annotations
+
+import io
+import os
+import shutil
+import threading
+import time
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+pytest.importorskip("fastapi")
+playwright = pytest.importorskip("playwright.sync_api", reason="pip install playwright (the test extra)")
+CHROMIUM = shutil.which("chromium") or ("/usr/bin/chromium" if os.path.exists("/usr/bin/chromium") else None)
+pytestmark = pytest.mark.skipif(CHROMIUM is None, reason="Debian's chromium is not installed ('make test' installs "
+                                                         "it with apt when run as root)")
+ARGS = ["--headless=new", "--no-sandbox", "--disable-gpu", "--use-angle=swiftshader", "--enable-unsafe-swiftshader",
+        "--disable-background-networking", "--disable-component-update", "--disable-sync", "--no-first-run",
+        "--disable-quic", "--autoplay-policy=no-user-gesture-required"]
+TOKEN = "browser-token-0123456789"
+
+
+@pytest.fixture(scope="module")
+def server(small_anatomy, small_demos, tmp_path_factory):
+    from hysteroguide.app import Resources, TrainerConfig, create_app
+    from hysteroguide.app.serve import _Server
+    from hysteroguide.envs.config import EnvConfig
+    from hysteroguide.envs.scripted import CentrelinePolicy
+    from hysteroguide.instructor import ExpertCohort
+
+    config = TrainerConfig(data_dir=tmp_path_factory.mktemp("browser-data"), token=TOKEN, port=0)
+    res = Resources(anatomy=small_anatomy, policy=CentrelinePolicy(small_anatomy),
+                    cohort=ExpertCohort.from_demos(small_demos[0]), config=config,
+                    env_config=EnvConfig(max_episode_time_s=3.0))
+    app = create_app(res)
+    urls: list[str] = []
+    srv = _Server(app, config, urls.append)
+    thread = threading.Thread(target=srv.run, daemon=True)
+    thread.start()
+    t0 = time.monotonic()
+    while not urls and time.monotonic() - t0 < 30:
+        time.sleep(0.05)
+    assert urls and urls[0].startswith("http://127.0.0.1:"), "the server did not start"
+    yield app, urls[0]
+    srv.server.should_exit = True
+    thread.join(timeout=10)
+
+
+@pytest.fixture(scope="module")
+def browser():
+    with playwright.sync_playwright() as p:
+        b = p.chromium.launch(executable_path=CHROMIUM, args=ARGS)
+        yield b
+        b.close()
+
+
+@pytest.fixture()
+def page(browser):
+    ctx = browser.new_context(viewport={"width": 1280, "height": 720}, bypass_csp=True)  # CSP bars the test's eval
+    pg = ctx.new_page()
+    errors: list[str] = []
+    pg.on("pageerror", lambda e: errors.append(str(e)))
+    yield pg
+    ctx.close()
+    assert not errors, errors
+
+
+def _shot(pg, name: str, selector: str | None = None) -> np.ndarray:
+    import matplotlib.image as mpimg
+
+    png = (pg.locator(selector) if selector else pg).screenshot()
+    keep = os.environ.get("HYSTEROGUIDE_SCREENSHOTS")
+    if keep:
+        Path(keep).mkdir(parents=True, exist_ok=True)
+        Path(keep, f"{name}.png").write_bytes(png)
+    return mpimg.imread(io.BytesIO(png), format="png")[:, :, :3]
+
+
+def _start(pg, url: str, extra: str = "") -> None:
+    pg.goto(url + extra)
+    pg.wait_for_function("window.__hg && window.__hg.state === 'ready'", timeout=60_000)
+    pg.click("#btn-go")
+    pg.wait_for_function("window.__hg.state === 'running' && window.__hg.framesDrawn > 2", timeout=60_000)
+
+
+def _server_tip(app) -> np.ndarray:
+    sessions = [s for s in app.state.sessions if s.loop is not None and s.loop.trial is not None]
+    assert len(sessions) == 1
+    return sessions[0].loop.trial.env.sim.scope_pose().tip_position.copy()
+
+
+def test_keys_move_the_scope_on_the_server_and_the_view_is_drawn(server, page):
+    app, url = server
+    _start(page, url)
+    before = _server_tip(app)
+    page.keyboard.down("KeyW")
+    time.sleep(1.0)
+    page.keyboard.up("KeyW")
+    after = _server_tip(app)
+    assert after[0] - before[0] > 3e-3, (before, after)  # advanced along the approach (x) by millimetres
+    page.wait_for_function("window.__hg.framesDrawn > 8")
+    img = _shot(page, "trainer-endoscope", "#view")
+    grey = img.mean(axis=2)
+    assert grey.std() > 0.05  # a lit, shaded lumen, not a blank canvas
+    assert (np.abs(grey - grey[0, 0]) > 0.02).mean() > 0.3
+    stats = app.state.sessions and next(iter(app.state.sessions)).stats.to_dict()
+    assert stats["input_latency_ms"]["n"] > 0
+
+
+def test_force_gauge_and_a_cue_in_a_high_force_state(server, page):
+    _, url = server
+    _start(page, url, "&view=research")
+    page.keyboard.down("KeyW")
+    page.keyboard.down("KeyR")  # advance while lifting the tip into the anterior wall
+    page.wait_for_function("window.__hg.lastHeader && window.__hg.lastHeader.force_n > 1.0 && "
+                           "window.__hg.lastHeader.guidance.zone !== 'green'", timeout=60_000)
+    page.keyboard.up("KeyR")
+    page.keyboard.up("KeyW")
+    zone = page.get_attribute("#gauge", "data-zone")
+    assert zone in ("amber", "red", "stop")
+    assert page.is_visible("#gauge")
+    h = page.evaluate("window.__hg.lastHeader")
+    assert "ghost" in h  # research view: the agent's ghost rides along
+    page.wait_for_function("!document.getElementById('message').classList.contains('hidden') || "
+                           "!document.getElementById('arrow').classList.contains('hidden')", timeout=30_000)
+    _shot(page, "trainer-high-force")
+
+
+def test_a_scripted_trial_ends_with_its_assessment(server, page):
+    _, url = server
+    _start(page, url)
+    page.keyboard.down("KeyW")
+    page.wait_for_function("window.__hg.state === 'ended'", timeout=90_000)
+    page.keyboard.up("KeyW")
+    assert page.is_visible("#end-screen")
+    rows = page.locator("#end-screen table.metrics tr").count()
+    assert rows >= 8  # header + the seven assessed metrics
+    assert "time limit" in page.inner_text("#end-title")
+    _shot(page, "trainer-assessment")
+
+
+def test_the_page_without_the_token_is_refused(server, browser):
+    _, url = server
+    ctx = browser.new_context()
+    pg = ctx.new_page()
+    resp = pg.goto(url.split("?")[0])
+    assert resp.status == 401
+    ctx.close()
