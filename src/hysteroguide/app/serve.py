@@ -47,6 +47,9 @@ def build_resources(params: AnatomyParams, config: TrainerConfig, *, policy: Pat
     if policy is None:
         policy = default_policy(params, progress=report)
     agent = load_policy(policy)
+    if (agent.obs_dim, agent.act_dim) != (12, 5):
+        raise PolicyError(f"{policy}: trained for observations ({agent.obs_dim},) and actions ({agent.act_dim},); "
+                          "the trainer's env has the paper's (12,) and (5,)")
     try:
         critic = CriticOpinion.from_demos(load_critic(policy), cohort, experts)
     except (PolicyError, ValueError) as exc:
