@@ -4,12 +4,13 @@
 pydantic (unknown fields, wrong types, NaN/inf and out-of-range values are refused; the connection is then closed
 with code 1008 and the reason, and nothing reaches the physics):
 
-| type | fields | meaning |
-|---|---|---|
-| ``start`` | ``trainee`` (1-40 chars), ``cues`` (``schedule`` or a cue set), ``input`` (``keyboard``/``gamepad``), ``view`` (``trainee``/``research``), ``optics_deg`` (0 or 30) | start a new trial (an unfinished one is abandoned, not recorded) |
-| ``input`` | ``axes``: 5 numbers in [-1, 1] (advance, right, up, pitch, yaw; scope frame), ``seq``, ``t_ms`` (the page's wall clock at the key/stick event) | the person's current command, held until the next one |
-| ``pause`` / ``resume`` / ``stop`` | — | pause the clock, resume it, abandon the trial |
-| ``ack`` | ``seq`` | the worker received frame ``seq`` (flow control: at most ``send_window`` unacknowledged) |
+- ``start``: ``trainee`` (1-40 characters), ``cues`` (``schedule`` or a cue set), ``input`` (``keyboard`` or
+  ``gamepad``), ``view`` (``trainee`` or ``research``), ``optics_deg`` (0 or 30): start a new trial (an unfinished
+  one is abandoned, not recorded);
+- ``input``: ``axes``, 5 numbers in [-1, 1] (advance, right, up, tilt up, turn right; scope frame), ``seq``,
+  ``t_ms`` (the page's wall clock at the key or stick event): the person's command, held until the next one;
+- ``pause`` / ``resume`` / ``stop``: pause the clock, resume it, abandon the trial;
+- ``ack``: ``seq``: the worker received frame ``seq`` (flow control: at most ``send_window`` unacknowledged).
 
 **Server → client**: JSON text messages (``welcome``, ``trial_started``, ``trial_end`` with the assessment and
 the session summary, ``error``) and binary **frames**, little-endian:

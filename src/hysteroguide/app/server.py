@@ -25,7 +25,7 @@ from typing import Any
 
 import numpy as np
 from fastapi import FastAPI, Request, WebSocket, WebSocketDisconnect
-from fastapi.responses import FileResponse, HTMLResponse, JSONResponse, Response
+from fastapi.responses import FileResponse, HTMLResponse, Response
 
 from ..physics import ScopeParams
 from .protocol import AckMsg, ControlMsg, InputMsg, ProtocolError, StartMsg, json_message, parse_client_message

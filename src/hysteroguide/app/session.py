@@ -109,7 +109,10 @@ class SessionStats:
 
     def to_dict(self) -> dict[str, Any]:
         lat = np.asarray(self.latency_ms, dtype=float)
-        pct = (lambda q: float(np.percentile(lat, q)) if lat.size else None)
+
+        def pct(q: float) -> float | None:
+            return float(np.percentile(lat, q)) if lat.size else None
+
         return {"input_latency_ms": {"n": int(lat.size), "p50": pct(50), "p95": pct(95), "max": pct(100)},
                 "frames_made": self.frames_made, "frames_sent": self.frames_sent,
                 "frames_dropped": self.frames_dropped, "overruns": self.overruns, "messages": self.messages}

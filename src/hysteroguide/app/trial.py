@@ -143,7 +143,7 @@ class Trial:
         force = np.asarray(info["force_N"], dtype=float)
         axis = axis_from_angles(float(obs[4]), float(obs[5]))
         header: dict[str, Any] = {
-            "seq": self.seq, "trial": self.number, "t": float(info["time_s"]),
+            "seq": self.seq, "trainee": self.trainee, "trial": self.number, "t": float(info["time_s"]),
             "tip": np.asarray(info["tip_position_m"], dtype=float).tolist(), "axis": axis.tolist(),
             "force": force.tolist(), "force_n": float(np.linalg.norm(force)),
             "checkpoint": int(info["checkpoint_index"]), "n_checkpoints": len(self.env.anatomy.checkpoints),

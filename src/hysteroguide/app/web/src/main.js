@@ -19,6 +19,8 @@ let running = false, paused = false, connected = false;
 let lastInputSent = 0, seq = 0;
 let pending = null;
 let fpsCount = 0, fpsT0 = performance.now();
+let intervalEma = 33, lastDraw = 0, sinceScale = 0;
+const fixedScale = params.get('scale') ? Number(params.get('scale')) : null;
 
 function send(obj) { if (worker && connected) worker.postMessage({ cmd: 'send', text: JSON.stringify(obj) }); }
 
@@ -82,6 +84,13 @@ function draw() {
   $('rt').textContent = h.rt !== undefined && h.rt < 0.95 ? `slower than real time (${h.rt.toFixed(2)}×)` : '';
   fpsCount += 1;
   const now = performance.now();
+  if (lastDraw) intervalEma = 0.9 * intervalEma + 0.1 * (now - lastDraw);
+  lastDraw = now;
+  if (fixedScale === null && now - sinceScale > 500) { // below 20 drawn frames/s: fewer pixels; above 28: more
+    if (intervalEma > 50 && views.scale > 0.3) { views.setScale(views.scale * 0.75); sinceScale = now; intervalEma = 40; }
+    else if (intervalEma < 36 && views.scale < 1) { views.setScale(views.scale / 0.8); sinceScale = now; }
+  }
+  stats.scale = views.scale;
   if (now - fpsT0 > 1000) { stats.fps = (1000 * fpsCount) / (now - fpsT0); fpsCount = 0; fpsT0 = now; }
   worker.postMessage({ cmd: 'want' });
 }
@@ -118,6 +127,7 @@ async function main() {
   if (!res.ok) { setStatus(`cannot load the scene (${res.status}): open the URL the trainer printed`); stats.state = 'refused'; return; }
   const scene = await res.json();
   views = new Views($('view'), scene);
+  if (fixedScale !== null && Number.isFinite(fixedScale)) views.setScale(fixedScale);
   hud = new Hud(scene);
   hud.research = research;
   document.body.classList.toggle('research', research);

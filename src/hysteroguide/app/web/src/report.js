@@ -6,6 +6,8 @@ const NAMES = {
   execution_time_s: ['time', 's'], path_length_mm: ['path length', 'mm'], smoothness: ['smoothness (SPARC)', ''],
   idle_time_s: ['idle time', 's'],
 };
+const CAUSES = { force_n: 'force', force_rate_n_s: 'force rising fast', speed_mm_s: 'speed', offset_mm: 'off the centre line',
+  heading_deg: 'heading off the canal' };
 const esc = (s) => String(s).replace(/[&<>"']/g, (c) => ({ '&': '&amp;', '<': '&lt;', '>': '&gt;', '"': '&quot;', "'": '&#39;' }[c]));
 const fmt = (v, d = 2) => (v === null || v === undefined || Number.isNaN(v) ? '–' : Number(v).toFixed(d));
 
@@ -23,7 +25,7 @@ export function showAssessment(msg) {
         + `<td>${fmt(m.cohort_median)}</td></tr>`;
     }).join('');
     const zones = Object.entries(a.force_zones_s).map(([z, s]) => `<span class="zone zone-${z}">${z} ${fmt(s, 1)} s</span>`).join(' ');
-    const worst = (a.worst_moments || []).map((w) => `<li>at ${fmt(w.t_s, 1)} s: ${esc(String(w.cause).replace(/_/g, ' '))}</li>`).join('');
+    const worst = (a.worst_moments || []).map((w) => `<li>at ${fmt(w.t_s, 1)} s: ${esc(CAUSES[w.cause] || String(w.cause).replace(/_/g, ' '))}</li>`).join('');
     const tips = (a.tips || []).map((t) => `<li>${esc(t)}</li>`).join('');
     const like = a.expert_likeness === null || a.expert_likeness === undefined ? 'not available'
       : `${Math.round(100 * a.expert_likeness)} %`;

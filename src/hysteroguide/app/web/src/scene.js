@@ -49,8 +49,9 @@ export class Views {
   constructor(canvas, scene) {
     this.canvas = canvas;
     this.info = scene;
-    this.renderer = new THREE.WebGLRenderer({ canvas, antialias: false, preserveDrawingBuffer: true });
-    this.renderer.setPixelRatio(1);
+    this.renderer = new THREE.WebGLRenderer({ canvas, antialias: false });
+    this.scale = 1; // drawing-buffer pixels per CSS pixel (lowered by the page when it draws too slowly)
+    this.renderer.setPixelRatio(this.scale);
     this.renderer.autoClear = false;
     const rest = b64(scene.vertices_f32, Float32Array);
     const tris = b64(scene.triangles_u32, Uint32Array);
@@ -125,8 +126,18 @@ export class Views {
 
   resize() {
     const w = this.canvas.clientWidth || 1280, h = this.canvas.clientHeight || 720;
+    this.renderer.setPixelRatio(this.scale);
     this.renderer.setSize(w, h, false);
     this.w = w; this.h = h;
+  }
+
+  // adaptive resolution: a software-GL or slow machine draws a smaller buffer, upscaled by the browser (an
+  // endoscope image is soft anyway); a fast one goes back up to full resolution
+  setScale(scale) {
+    const s = Math.max(0.3, Math.min(1, scale));
+    if (Math.abs(s - this.scale) < 0.01) return;
+    this.scale = s;
+    this.resize();
   }
 
   setPositions(buf, offset) {
