@@ -28,6 +28,8 @@ def evaluate_cmd(
     tune: Annotated[bool, typer.Option("--tune", help="Run on the tuning seeds and styles instead of the held-out "
                                                       "ones (for development; not a result).")] = False,
     workers: Annotated[int, typer.Option(help="Worker processes.")] = 2,
+    trial_limit_s: Annotated[float | None, typer.Option(help="Time limit of a novice attempt (s); default 300 s. "
+                                                             "Shorter only for smoke runs.")] = None,
 ) -> None:
     """Paired arms none / direction / force / full / sham / oracle on the same novices, the experts as reference:
     DIR/results.json and DIR/report.html."""
@@ -43,7 +45,8 @@ def evaluate_cmd(
     if json_path is not None and json_path.exists() and json_path.is_dir():
         fail(f"--json {json_path}: is a folder")
     try:
-        config = StudyConfig(n_novices=n, seed=seed, held_out=not tune, workers=workers)
+        limit = {} if trial_limit_s is None else {"trial_limit_s": trial_limit_s}
+        config = StudyConfig(n_novices=n, seed=seed, held_out=not tune, workers=workers, **limit)
     except StudyError as exc:
         fail(str(exc))
     from ..anatomy import AnatomyError, AnatomyParams
@@ -85,7 +88,8 @@ def evaluate_cmd(
     out.mkdir(parents=True, exist_ok=True)
     write_json(out / "results.json", results)
     t = results["timings"]["total_s"]
-    write_study_report(results, out, {"novices": n, "seed": seed, "held out": not tune, "policy": str(policy),
+    write_study_report(results, out, {"novices": n, "seed": seed, "held out": not tune,
+                                      "trial limit": f"{config.trial_limit_s:g} s", "policy": str(policy),
                                       "experts": str(experts), "workers": results["timings"]["workers"],
                                       "wall time": f"{t / 60:.1f} min"})
     if json_path is not None:
@@ -144,3 +148,41 @@ def _print(results: dict) -> None:
         if isinstance(g, dict):
             console.print(f"goal {name}: {'met' if g['met'] else 'missed'} "
                           f"({g.get('median_pct', g.get('full')):.3g})")
+
+
+@instructor_app.command("likeness")
+def likeness_cmd(
+    experts: Annotated[Path | None, typer.Option(help="Expert dataset ('demos generate --out'); default: the "
+                                                      "cached default cohort.")] = None,
+    trials: Annotated[int, typer.Option(help="Uncued trials per tuned novice style.")] = 2,
+    json_path: Annotated[Path | None, typer.Option("--json", help="Also write the classifier here.")] = None,
+) -> None:
+    """Build (once) the expert-likeness classifier of a cohort against simulated novices; 'assess' then uses it."""
+    from ..anatomy import AnatomyError, AnatomyParams
+    from ..instructor import CohortError, ExpertCohort
+
+    if not 2 <= trials <= 50:
+        fail(f"--trials {trials} must be in [2, 50]")
+    if experts is None:
+        from ..experts.generate import default_demos_root
+
+        experts = default_demos_root(AnatomyParams())
+        if not experts.exists():
+            fail("no expert cohort: pass --experts DEMOS (make one with 'hysteroguide demos generate --out DEMOS')")
+    try:
+        cohort = ExpertCohort.from_demos(experts)
+    except (CohortError, AnatomyError) as exc:
+        fail(f"--experts {experts}: {exc}")
+    from ..evaluation.defaults import default_likeness
+    from ..experts.novice import NOVICE_STYLES
+    from ..instructor.likeness import likeness_cache_path
+
+    with progress_bar() as bar:
+        task = bar.add_task("novice trials", total=trials * len(NOVICE_STYLES))
+        clf = default_likeness(cohort, trials_per_style=trials,
+                               progress=lambda t: bar.update(task, advance=1,
+                                                             description=f"{t.metadata.get('novice')}: {t.outcome}"))
+    console.print(clf.describe())
+    console.print(f"cached in {likeness_cache_path(cohort)}")
+    if json_path is not None:
+        clf.save(json_path)

@@ -97,3 +97,31 @@ def default_policy(anatomy: AnatomyParams | None = None, seed: int = 0, *,
         if tmp.exists():
             shutil.rmtree(tmp, ignore_errors=True)
     return path
+
+
+LIKENESS_NOVICE_TRIALS = 2  # per tuned novice style: 8 novice trials against the cohort's 25 [E]
+
+
+def default_likeness(cohort=None, *, anatomy: AnatomyParams | None = None,
+                     trials_per_style: int = LIKENESS_NOVICE_TRIALS, progress=None):
+    """The expert-likeness classifier of ``cohort`` (default: the default expert cohort of ``anatomy``) against the
+    simulated novices' uncued trials (tuned styles only; cached per trial), fitted once and cached where
+    :func:`hysteroguide.instructor.likeness.cached_likeness` finds it (so ``assess`` uses it)."""
+    import numpy as np
+
+    from ..experts.novice import NOVICE_STYLES, cached_novice_trials
+    from ..instructor import ExpertCohort
+    from ..instructor.likeness import LikenessClassifier, cached_likeness, cohort_key, likeness_cache_path
+
+    if cohort is None:
+        from ..experts.generate import default_demos
+
+        cohort = ExpertCohort.from_demos(default_demos(anatomy or AnatomyParams()))
+    found = cached_likeness(cohort)
+    if found is not None and found.n_novices == trials_per_style * len(NOVICE_STYLES):
+        return found
+    novices = cached_novice_trials(cohort.anatomy.params, trials_per_style, progress=progress)
+    clf = LikenessClassifier.fit(cohort.anatomy, list(cohort.trajectories), novices, np.random.default_rng(0),
+                                 cohort_key=cohort_key(cohort))
+    clf.save(likeness_cache_path(cohort))
+    return clf

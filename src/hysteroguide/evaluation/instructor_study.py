@@ -36,6 +36,7 @@ import numpy as np
 from scipy.stats import mannwhitneyu, wilcoxon
 
 from ..anatomy import AnatomyParams
+from ..experts.novice import NOVICE_TRIAL_LIMIT_S
 from ..metrics import PAPER_METRICS, attempt_metrics
 from .follower import ARMS, CueFollower, FollowerConfig
 
@@ -65,12 +66,15 @@ class StudyConfig:
     follower: FollowerConfig = field(default_factory=FollowerConfig)
     workers: int = 2
     bootstrap_resamples: int = BOOTSTRAP_RESAMPLES
+    trial_limit_s: float = NOVICE_TRIAL_LIMIT_S  # shorter only for smoke runs (attempts then end in time_limit)
 
     def __post_init__(self) -> None:
         if not isinstance(self.n_novices, int) or not 1 <= self.n_novices < HELD_OUT_INDEX_START:
             raise StudyError(f"n_novices={self.n_novices!r} must be an integer in [1, {HELD_OUT_INDEX_START - 1}]")
         if not set(self.arms) <= set(ARMS) or "none" not in self.arms:
             raise StudyError(f"arms={self.arms!r} must be among {', '.join(ARMS)} and include 'none'")
+        if not (isinstance(self.trial_limit_s, int | float) and 0 < self.trial_limit_s <= 3600):
+            raise StudyError(f"trial_limit_s={self.trial_limit_s!r} must be in (0, 3600] s")
         if not isinstance(self.workers, int) or self.workers < 1:
             raise StudyError(f"workers={self.workers!r} must be an integer >= 1")
 
@@ -96,7 +100,7 @@ class _Worker:
 _worker: _Worker | None = None
 
 
-def _init_worker(params: AnatomyParams, policy_path: str, demos_root: str) -> None:
+def _init_worker(params: AnatomyParams, policy_path: str, demos_root: str, trial_limit_s: float) -> None:
     global _worker
     import torch
 
@@ -106,7 +110,7 @@ def _init_worker(params: AnatomyParams, policy_path: str, demos_root: str) -> No
     from ..instructor import ExpertCohort, Instructor
 
     torch.set_num_threads(1)
-    env = CervicalPassageEnv(params, config=novice_config())
+    env = CervicalPassageEnv(params, config=dataclasses.replace(novice_config(), max_episode_time_s=trial_limit_s))
     agent = load_policy(policy_path)
     agent.check_env(env)
     cohort = ExpertCohort.from_demos(demos_root)
@@ -317,7 +321,7 @@ def run_study(config: StudyConfig, *, policy_path: str | Path, demos_root: str |
     rows: list[dict[str, Any]] = []
     done = 0
     workers = min(config.workers, len(jobs), os.cpu_count() or 1)
-    init = (params, str(policy_path), str(demos_root))
+    init = (params, str(policy_path), str(demos_root), float(config.trial_limit_s))
     if workers <= 1:
         _init_worker(*init)
         results = (_job(*j) for j in jobs)
@@ -358,6 +362,7 @@ def run_study(config: StudyConfig, *, policy_path: str | Path, demos_root: str |
                                  f"{HELD_OUT_INDEX_START if config.held_out else TUNE_INDEX_START} + i"},
         "per_style": by_style,
         "study_seed": config.seed,
+        "trial_limit_s": config.trial_limit_s,
         "follower": dataclasses.asdict(config.follower),
         "policy": str(policy_path),
         "experts": str(demos_root),

@@ -36,44 +36,63 @@ from __future__ import annotations
 
 import math
 from collections.abc import Callable
-from dataclasses import replace
+from dataclasses import asdict, dataclass, replace
+from pathlib import Path
 
 import numpy as np
 
+from .._io import cache_dir, write_json
+from ..anatomy import AnatomyParams
 from ..envs.cervical_passage import CervicalPassageEnv
 from ..envs.config import EnvConfig
 from ..trajectory import Trajectory
 from .cohort import EXPERTS, expert_by_name
-from .motion import ExpertPolicy, ExpertStyle, min_jerk
+from .motion import ExpertPolicy, ExpertStyle, band_limited_noise, min_jerk
 
 NOVICE_TRIAL_LIMIT_S = 300.0  # §3: "Novice trials need a longer limit than the experts' 120 s; use 300 s" [E]
 
-# --- the §3 mapping [E] -------------------------------------------------------------------------------------------
-SPEED_FACTOR = 0.7
-CORRECTIVE_FACTOR, CORRECTIVE_CAP = 2.0, 0.8
-HESITATION_P_FACTOR = 2.0
-HESITATION_S_FACTOR = 1.5
-AIM_SKILL_DROP = 0.3
-COMFORT_FORCE_FACTOR = 1.8
-TREMOR_FACTOR = 1.3
-OS_PAUSE_FREEZE_FACTOR = 2.0
+# --- the mapping: §3's [E] factors, then calibrated (see the docstring) ------------------------------------------
+SPEED_FACTOR = 0.5  # §3: ×0.7; with ×0.7 a 'pusher' trial took 17 s, below the cohort's 22.9 s median [E, calibrated]
+DWELL_FACTOR = 2.0  # not in §3: novices dwell longer between submovements [E, calibrated]
+CORRECTIVE_FACTOR, CORRECTIVE_CAP = 2.0, 0.8  # §3 [E]
+HESITATION_P_FACTOR, HESITATION_P_ADD, HESITATION_P_CAP = 2.0, 0.15, 0.6  # §3: ×2; +0.15 calibrated [E]
+HESITATION_S_FACTOR = 2.0  # §3: ×1.5 [E, calibrated]
+AIM_SKILL_DROP = 0.3  # §3 [E]
+COMFORT_FORCE_FACTOR = 1.8  # §3 [E], from Horeman 2010's peak-force ratio 1.8× [S]
+TREMOR_FACTOR = 1.3  # §3 [E]
+OS_PAUSE_FREEZE_FACTOR = 2.0  # §3: 0 ("pushes through") or doubled ("freezes") [E]
+WANDER_RMS_MM = 0.6  # not in §3: a slow aim error of the tip (0.2-1 Hz) — novices lose the lumen's centre
+# ("lost view of lumen" 4× in GI Mentor, §3 [S]); 0.6 mm RMS is a quarter of the lumen radius [E, calibrated]
+WANDER_BAND_HZ = (0.2, 1.0)  # [E]
 
 
-def novice_from_expert(expert: ExpertStyle, name: str, os_pause: str, rationale: str) -> ExpertStyle:
-    """The §3 mapping of one expert's traits to a novice's; ``os_pause`` "push" (0 s) or "freeze" (doubled)."""
+@dataclass(frozen=True)
+class NoviceStyle(ExpertStyle):
+    """An :class:`~.motion.ExpertStyle` plus the novice's slow aim error."""
+
+    wander_rms_mm: float = 0.0  # RMS of the slow (0.2-1 Hz) wander of the tip's target, per axis
+
+
+def novice_from_expert(expert: ExpertStyle, name: str, os_pause: str, rationale: str) -> NoviceStyle:
+    """The mapping of one expert's traits to a novice's; ``os_pause`` "push" (0 s) or "freeze" (doubled)."""
     if os_pause not in ("push", "freeze"):
         raise ValueError(f"os_pause={os_pause!r} must be 'push' or 'freeze'")
-    return replace(
-        expert, name=name, rationale=rationale,
+    traits = asdict(expert)
+    traits.update(
+        name=name, rationale=rationale,
         speed_mm_s=expert.speed_mm_s * SPEED_FACTOR,
+        dwell_s=expert.dwell_s * DWELL_FACTOR,
         corrective_probability=min(CORRECTIVE_CAP, expert.corrective_probability * CORRECTIVE_FACTOR),
-        hesitation_probability=expert.hesitation_probability * HESITATION_P_FACTOR,
+        hesitation_probability=min(HESITATION_P_CAP,
+                                   expert.hesitation_probability * HESITATION_P_FACTOR + HESITATION_P_ADD),
         hesitation_s=expert.hesitation_s * HESITATION_S_FACTOR,
         aim_skill=max(0.0, expert.aim_skill - AIM_SKILL_DROP),
         comfort_force_n=expert.comfort_force_n * COMFORT_FORCE_FACTOR,
         tremor_rms_um=expert.tremor_rms_um * TREMOR_FACTOR,
         os_pause_s=0.0 if os_pause == "push" else expert.os_pause_s * OS_PAUSE_FREEZE_FACTOR,
+        wander_rms_mm=WANDER_RMS_MM,
     )
+    return NoviceStyle(**traits)
 
 
 def _mean_expert() -> ExpertStyle:
@@ -86,7 +105,7 @@ def _mean_expert() -> ExpertStyle:
 
 
 # --- the frozen style table ---------------------------------------------------------------------------------------
-NOVICE_STYLES: tuple[ExpertStyle, ...] = (
+NOVICE_STYLES: tuple[NoviceStyle, ...] = (
     novice_from_expert(expert_by_name("steady"), "pusher", "push",
                        "A trainee with a textbook model in mind who does not yet feel the os: steady's hand through "
                        "the §3 mapping, pushing through the internal os without a pause."),
@@ -97,17 +116,17 @@ NOVICE_STYLES: tuple[ExpertStyle, ...] = (
     novice_from_expert(expert_by_name("tremulous"), "shaky", "freeze",
                        "A tremulous beginner: the largest tremor (1.3 × 190 µm RMS), poor aim, a long os pause."),
 )
-HELD_OUT_STYLE: ExpertStyle = novice_from_expert(
+HELD_OUT_STYLE: NoviceStyle = novice_from_expert(
     _mean_expert(), "average", "push",
     "Held out: the cohort's mean expert through the §3 mapping, pushing through the os. Never run while the "
     "instructor or the cue-following model is tuned.")
-ALL_NOVICE_STYLES: tuple[ExpertStyle, ...] = (*NOVICE_STYLES, HELD_OUT_STYLE)
+ALL_NOVICE_STYLES: tuple[NoviceStyle, ...] = (*NOVICE_STYLES, HELD_OUT_STYLE)
 
 # measured by `python -m hysteroguide.experts.novice` (see the module docstring); None until measured
 NOVICE_RATIOS_MEASURED: dict[str, float] | None = None
 
 
-def novice_by_name(name: str) -> ExpertStyle:
+def novice_by_name(name: str) -> NoviceStyle:
     for s in ALL_NOVICE_STYLES:
         if s.name == name:
             return s
@@ -138,6 +157,10 @@ class NovicePolicy(ExpertPolicy):
 
     def reset(self, rng: np.random.Generator) -> None:
         super().reset(rng)
+        wander = float(getattr(self.style, "wander_rms_mm", 0.0))
+        if wander > 0:  # drawn after the expert model's own draws: an expert style's trial is unchanged
+            self.drift = self.drift + band_limited_noise(rng, len(self.drift), 1.0 / self.dt, WANDER_BAND_HZ,
+                                                         wander * 1e-3)
         self._noise = (self.tremor.copy(), self.drift.copy())
         self.noise_gain = 1.0
 
@@ -269,26 +292,63 @@ def novice_ratios(novice_rows: list[dict], expert_rows: list[dict]) -> dict[str,
     return out
 
 
+def novice_trials_dir(anatomy: AnatomyParams) -> Path:
+    """The cache folder of :func:`cached_novice_trials` for this anatomy (keyed as the expert cohort is)."""
+    import hashlib
+    import json
+
+    from .generate import default_demos_root
+
+    styles = hashlib.sha256(json.dumps([asdict(st) for st in NOVICE_STYLES], sort_keys=True).encode()).hexdigest()
+    return cache_dir() / "novices" / (default_demos_root(anatomy).name.replace("cohort-", "novices-") + "-"
+                                      + styles[:8])
+
+
+def cached_novice_trials(anatomy: AnatomyParams | None = None, trials_per_style: int = 2, *,
+                         styles: tuple[str, ...] | None = None,
+                         progress: Callable[[Trajectory], None] | None = None) -> list[Trajectory]:
+    """``trials_per_style`` uncued trials of each *tuned* style (never the held-out one) on ``anatomy``, seeded
+    by :func:`calibration_seed`; each trial is run once and cached as its own ``.npz`` (written atomically, so an
+    interrupted run keeps the trials it finished). Order: trial-major, style-minor."""
+    params = anatomy or AnatomyParams()
+    folder = novice_trials_dir(params)
+    env = None
+    out = []
+    for trial in range(trials_per_style):
+        for i, style in enumerate(NOVICE_STYLES):
+            if styles is not None and style.name not in styles:
+                continue
+            seed = calibration_seed(i, trial)
+            path = folder / f"{style.name}-{trial:03d}-{seed}.npz"
+            if path.is_file():
+                traj = Trajectory.load(path)
+            else:
+                if env is None:
+                    env = CervicalPassageEnv(params, config=novice_config())
+                traj = run_novice_trial(env, style, seed)
+                traj.save(path)
+            out.append(traj)
+            if progress is not None:
+                progress(traj)
+    return out
+
+
 def _main(argv: list[str] | None = None) -> None:  # pragma: no cover - a measurement, run by hand
     import argparse
     import json
 
-    from .._io import write_json
-    from ..anatomy import AnatomyParams
     from ..datasets import dataset_dir, load_demos
     from .generate import default_demos_root
 
     ap = argparse.ArgumentParser(description="Measure the novice/expert ratios on the default anatomy.")
-    ap.add_argument("--trials", type=int, default=3, help="trials per tuned novice style")
+    ap.add_argument("--trials", type=int, default=2, help="trials per tuned novice style")
     ap.add_argument("--out", default="novice-calibration.json", help="JSON file with every trial and the ratios")
+    ap.add_argument("--styles", default="", help="comma-separated tuned styles to run (default: all four)")
     args = ap.parse_args(argv)
     params = AnatomyParams()
-    env = CervicalPassageEnv(params, config=novice_config())
-    rows = []
-    for trial in range(args.trials):
-        for i, style in enumerate(NOVICE_STYLES):
-            rows.append(trial_row(run_novice_trial(env, style, calibration_seed(i, trial))))
-            print(json.dumps(rows[-1]), flush=True)
+    only = tuple(x for x in args.styles.split(",") if x) or None
+    rows = [trial_row(t) for t in cached_novice_trials(
+        params, args.trials, styles=only, progress=lambda t: print(json.dumps(trial_row(t)), flush=True))]
     root = default_demos_root(params)
     write_json(args.out, {"novices": rows})
     if not dataset_dir(root).is_dir():

@@ -9,10 +9,12 @@
   the red-or-worse and stop spells (count, longest);
 - **the step score** over time (the instructor's expert-band score) and the **three worst moments**: the
   lowest 1 s windows, at least 2 s apart, each with the feature that lowered it;
-- **two tips**, rule-based, from the features with the largest exceedances.
-
-Not yet: the expert-likeness probability needs a classifier trained on experts vs simulated novices, and the
-novice cohort is not built; ``expert_likeness`` is ``None`` and ``notes`` says why.
+- **two tips**, rule-based, from the features with the largest exceedances;
+- **expert-likeness**: the probability that the attempt is an expert's, from the logistic regression of
+  :mod:`.likeness` trained on the cohort vs simulated novices, with its cross-validated accuracy
+  (``expert_likeness_cv_accuracy``). ``assess`` uses the classifier passed in, else the one cached for this
+  cohort (``hysteroguide instructor likeness`` builds it); without either, ``expert_likeness`` is ``None`` and
+  ``notes`` says why.
 """
 
 from __future__ import annotations
@@ -28,6 +30,7 @@ from .cohort import ExpertCohort, check_same_anatomy
 from .config import InstructorConfig
 from .cues import ZONES, ForceZone
 from .instructor import window_score
+from .likeness import LikenessClassifier, cached_likeness
 from .reference import FEATURES, trajectory_features
 
 ASSESSED_METRICS = ("max_force_N", "integral_force_Ns", "force_fft", "execution_time_s", "path_length_mm",
@@ -57,6 +60,7 @@ class Assessment:
     worst_moments: list[dict[str, Any]]  # t_s, score, cause
     tips: list[str]
     expert_likeness: float | None
+    expert_likeness_cv_accuracy: float | None = None
     series: dict[str, list[float]] = field(repr=False, default_factory=dict)  # t, force, zone, score, depth
     notes: list[str] = field(default_factory=list)
 
@@ -87,8 +91,9 @@ def _spells(mask: np.ndarray, dt: float) -> dict[str, float]:
 
 
 def assess(trajectory: Trajectory, cohort: ExpertCohort, config: InstructorConfig | None = None,
-           frame_skip: int = 5) -> Assessment:
-    """The assessment of ``trajectory`` (any person's or policy's attempt) against ``cohort``."""
+           frame_skip: int = 5, likeness: LikenessClassifier | None = None) -> Assessment:
+    """The assessment of ``trajectory`` (any person's or policy's attempt) against ``cohort``; ``likeness``: the
+    expert-likeness classifier (default: the one cached for ``cohort``, if any)."""
     c = config or InstructorConfig()
     if trajectory.n_steps < 2:
         raise ValueError("the trajectory has fewer than 2 samples: nothing to assess")
@@ -136,11 +141,18 @@ def assess(trajectory: Trajectory, cohort: ExpertCohort, config: InstructorConfi
     total = {k: float(np.sum([e[k] for e in exceed])) for k in FEATURES}
     ranked = [k for k in sorted(FEATURES, key=lambda k: -total[k]) if total[k] > 0][:2]
     tips = [TIPS[k] for k in ranked] or ["Expert-like throughout: keep the same pace and touch."]
+    clf = likeness if likeness is not None else cached_likeness(cohort)
+    if clf is not None:
+        p_expert, cv = clf.probability(cohort.anatomy, trajectory), clf.cv_accuracy
+        notes = [f"expert_likeness: {clf.describe()}"]
+    else:
+        p_expert, cv = None, None
+        notes = ["expert_likeness needs the classifier of this cohort against simulated novices: build it with "
+                 "'hysteroguide instructor likeness' (or pass one to assess())"]
     return Assessment(
         success=bool(trajectory.success), outcome=trajectory.outcome, metrics=metrics, force_zones_s=zone_s,
         red_events=_spells(np.isin(zones_arr, ("red", "stop")), dt), stop_events=_spells(zones_arr == "stop", dt),
-        worst_moments=worst, tips=tips, expert_likeness=None,
+        worst_moments=worst, tips=tips, expert_likeness=p_expert, expert_likeness_cv_accuracy=cv,
         series={"t_s": t.tolist(), "force_n": f["force_n"].tolist(), "zone": zones, "score": scores,
                 "depth_mm": f["depth_mm"].tolist()},
-        notes=["expert_likeness needs a classifier trained on experts vs simulated novices; the novice cohort is "
-               "not built yet"])
+        notes=notes)

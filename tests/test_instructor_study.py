@@ -1,0 +1,254 @@
+"""The instructor study: novice styles and ratios, the cue-following model, sham and oracle arms, the statistics,
+the expert-likeness classifier and the ``instructor evaluate`` command's bad input."""
+
+from __future__ import annotations
+
+import dataclasses
+
+import numpy as np
+import pytest
+
+from hysteroguide.envs.cervical_passage import CervicalPassageEnv
+from hysteroguide.envs.config import EnvConfig
+from hysteroguide.envs.scripted import CentrelinePolicy
+from hysteroguide.evaluation.follower import CueFollower, FollowerConfig, SilentRecord, latency_stats
+from hysteroguide.evaluation.instructor_study import StudyConfig, paired_change
+from hysteroguide.experts import novice as nv
+from hysteroguide.experts.cohort import expert_by_name
+from hysteroguide.instructor import ExpertCohort, Instructor
+
+
+@pytest.fixture(scope="module")
+def small_cohort(small_anatomy, small_demos):
+    _, demos = small_demos
+    return ExpertCohort.from_trajectories(small_anatomy, demos.trajectories())
+
+
+# --- the novice cohort ----------------------------------------------------------------------------------------
+def test_novice_styles_are_the_section3_mapping_of_their_experts():
+    pairs = {"pusher": "steady", "eager": "brisk", "freezer": "cautious", "shaky": "tremulous"}
+    for style in nv.NOVICE_STYLES:
+        e = expert_by_name(pairs[style.name])
+        assert style.speed_mm_s == pytest.approx(0.7 * e.speed_mm_s)
+        assert style.comfort_force_n == pytest.approx(1.8 * e.comfort_force_n)
+        assert style.tremor_rms_um == pytest.approx(1.3 * e.tremor_rms_um)
+        assert style.corrective_probability == pytest.approx(min(0.8, 2 * e.corrective_probability))
+        assert style.aim_skill == pytest.approx(max(0.0, e.aim_skill - 0.3))
+        assert style.os_pause_s in (0.0, pytest.approx(2 * e.os_pause_s))
+    assert nv.HELD_OUT_STYLE.name not in {s.name for s in nv.NOVICE_STYLES}
+    assert nv.novice_by_name("average") is nv.HELD_OUT_STYLE
+    with pytest.raises(KeyError, match="unknown novice style"):
+        nv.novice_by_name("nobody")
+    assert nv.novice_config().max_episode_time_s == 300.0
+
+
+def test_measured_novice_ratios_lie_in_the_published_bands():
+    """The calibration measured on the default anatomy (``python -m hysteroguide.experts.novice``), against the
+    targets of instructor-evidence §3: t_e 1.4-2.5x, F_max 1.8x and mean force 2.3x, each ±25 %."""
+    r = nv.NOVICE_RATIOS_MEASURED
+    assert r is not None, "the novice cohort has not been calibrated"
+    assert 1.4 * 0.75 <= r["execution_time_s"] <= 2.5 * 1.25
+    assert 1.8 * 0.75 <= r["max_force_N"] <= 1.8 * 1.25
+    assert 2.3 * 0.75 <= r["mean_force_N"] <= 2.3 * 1.25
+
+
+def test_novice_ratio_arithmetic():
+    novices = [{"execution_time_s": 40.0, "max_force_N": 2.6, "mean_force_N": 1.2, "integral_force_Ns": 48.0},
+               {"execution_time_s": float("nan"), "max_force_N": 3.0, "mean_force_N": 1.0, "integral_force_Ns": 9.0}]
+    experts = [{"execution_time_s": 20.0, "max_force_N": 1.4, "mean_force_N": 0.5, "integral_force_Ns": 10.0}]
+    r = nv.novice_ratios(novices, experts)
+    assert r["execution_time_s"] == pytest.approx(2.0)  # the failed trial has no t_e
+    assert r["max_force_N"] == pytest.approx(2.8 / 1.4)
+
+
+# --- the cue-following model --------------------------------------------------------------------------------------
+def _novice(anatomy, style="pusher", seed=3):
+    n = nv.NovicePolicy(anatomy, nv.novice_by_name(style))
+    n.reset(np.random.default_rng(seed))
+    return n
+
+
+def test_follower_latency_and_compliance_statistics(small_anatomy, small_cohort):
+    f = CueFollower(_novice(small_anatomy), "full", np.random.default_rng(0),
+                    instructor=Instructor(CentrelinePolicy(small_anatomy), small_cohort))
+    arrow = latency_stats([f.draw_latency(0.25) for _ in range(4000)])
+    assert arrow["median_s"] == pytest.approx(0.25, rel=0.03)
+    assert 0.17 <= arrow["p05_s"] <= 0.21 and 0.33 <= arrow["p95_s"] <= 0.40  # §4.6: 5-95 % about 200-400 ms
+    text = latency_stats([f.draw_latency(0.5) for _ in range(4000)])
+    assert text["median_s"] == pytest.approx(0.5, rel=0.03)
+    first = [f._complies(f"cue{i}") for i in range(4000)]  # the first episode of many different cues
+    assert np.mean(first) == pytest.approx(0.5, abs=0.03)
+    repeated = [f._complies("same") for _ in range(4000)]  # one cue over and over: habituated after the 5th
+    assert np.mean(repeated[5:]) == pytest.approx(0.5 * 0.8, abs=0.03)
+
+
+def test_a_followed_cue_acts_one_latency_after_onset(small_anatomy, small_cohort):
+    cfg = FollowerConfig(compliance=1.0)
+    novice = _novice(small_anatomy)
+    f = CueFollower(novice, "force", np.random.default_rng(1), config=cfg,
+                    instructor=Instructor(CentrelinePolicy(small_anatomy), small_cohort))
+    before = novice.set_point_n
+    f._schedule("light", 1.0, cfg.latency_median_s, {"zone": "amber", "force_n": 1.0})
+    (p,) = f.pending
+    assert p.due_s == pytest.approx(1.0 + f.events[0]["latency_s"]) and f.events[0]["complied"]
+    f._execute(p, p.due_s, np.zeros(12))
+    assert novice.set_point_n == pytest.approx(before - 0.5 * (before - 1.0))  # a fraction g down to the felt 1 N
+
+
+def test_follower_config_is_validated():
+    with pytest.raises(ValueError, match="compliance"):
+        FollowerConfig(compliance=1.5)
+    with pytest.raises(ValueError, match="input"):
+        FollowerConfig(input="joystick")
+    with pytest.raises(ValueError, match="arm"):
+        CueFollower(None, "placebo", np.random.default_rng(0))  # type: ignore[arg-type]
+
+
+def test_keyboard_input_is_bang_bang_with_the_same_mean(small_anatomy):
+    f = CueFollower(_novice(small_anatomy), "none", np.random.default_rng(0),
+                    config=FollowerConfig(input="keyboard"))
+    out = np.array([f._quantise(np.array([0.3, -0.1, 0.0, 0.7, 1.0])) for _ in range(300)])
+    assert set(np.unique(out)) <= {-1.0, 0.0, 1.0}
+    np.testing.assert_allclose(out.mean(axis=0), [0.3, -0.1, 0.0, 0.7, 1.0], atol=0.01)
+
+
+def test_oracle_with_gain_1_and_no_latency_is_the_agents_passage(small_params, small_anatomy, small_demos):
+    _, demos = small_demos
+    agent = CentrelinePolicy(small_anatomy)
+    reference = demos.trajectories()[0]  # the agent's own episode, reset seed 1 (conftest)
+    env = CervicalPassageEnv(small_params, config=EnvConfig())
+    cfg = FollowerConfig(gain=1.0, latency_median_s=0.0)
+    traj = nv.run_novice_trial(env, "pusher", 1, controller=lambda novice: CueFollower(
+        novice, "oracle", np.random.default_rng(0), agent=agent, config=cfg))
+    assert traj.outcome == reference.outcome == "success"
+    np.testing.assert_array_equal(traj.actions, reference.actions)
+    np.testing.assert_array_equal(traj.force_n, reference.force_n)
+    np.testing.assert_array_equal(traj.tip_m, reference.tip_m)
+
+
+def test_sham_cues_carry_no_information_about_the_state(small_anatomy):
+    """The sham light is the paired no-cue trial's zone sequence shuffled in blocks, and its arrows come from the
+    follower's generator alone: two followers on different novices show the same sham stream."""
+    zones = tuple(["green"] * 60 + ["amber"] * 30 + ["red"] * 10 + ["green"] * 50)
+    source = SilentRecord(zones, (1.0, 2.5, 4.0), len(zones) / 30)
+    a = CueFollower(_novice(small_anatomy, "pusher", 1), "sham", np.random.default_rng(7), sham_source=source,
+                    instructor=_dummy_instructor(small_anatomy))
+    b = CueFollower(_novice(small_anatomy, "shaky", 2), "sham", np.random.default_rng(7), sham_source=source,
+                    instructor=_dummy_instructor(small_anatomy))
+    assert sorted(a._sham["zones"]) == sorted(zones)  # the same zones, in another order
+    assert a._sham["zones"] != list(zones)
+    assert a._sham == b._sham
+    assert a._sham["rate_hz"] == pytest.approx(3 / source.duration_s)
+
+
+def _dummy_instructor(anatomy):
+    from hysteroguide.instructor import ExpertReference
+
+    u = np.linspace(0.0, 1.0, 51)
+    values = {k: [np.sort(u)] for k in ("force_n", "force_rate_n_s", "speed_mm_s", "offset_mm", "heading_deg")}
+    ref = ExpertReference(2.0, np.array([-10.0, 100.0]), values, [np.linspace(0.1, 1.0, 10)], 1)
+    return Instructor(CentrelinePolicy(anatomy), ExpertCohort(anatomy, (), (), ref))
+
+
+def test_sham_is_indistinguishable_from_no_cues_on_a_small_run(small_params, small_anatomy, small_cohort):
+    from hysteroguide.evaluation.instructor_study import run_arm
+    from hysteroguide.metrics import attempt_metrics
+
+    env = CervicalPassageEnv(small_params, config=EnvConfig(max_episode_time_s=8.0))
+    coach = Instructor(CentrelinePolicy(small_anatomy), small_cohort)
+    change = {}
+    for k, style in enumerate(("eager", "pusher")):
+        seed = nv.novice_seed(0, k)
+        none, fol = run_arm(env, coach, None, style, seed, k, 0, "none", FollowerConfig())
+        sham, sfol = run_arm(env, coach, None, style, seed, k, 0, "sham", FollowerConfig(),
+                             sham_source=fol.silent_record())
+        assert sfol.events, "the sham showed nothing"
+        change[style] = {m: getattr(attempt_metrics(sham), m) / getattr(attempt_metrics(none), m) - 1.0
+                         for m in ("integral_force_Ns", "max_force_N", "path_length_mm")}
+    for style, c in change.items():
+        assert abs(c["integral_force_Ns"]) <= 0.15 and abs(c["path_length_mm"]) <= 0.15, (style, c)
+
+
+# --- statistics ------------------------------------------------------------------------------------------------------
+def test_paired_change_statistics():
+    rng = np.random.default_rng(0)
+    none = np.array([10.0, 20.0, 30.0, 40.0, 50.0, 60.0])
+    c = paired_change(none, none * 0.7, rng, 500)
+    assert c["median_pct"] == pytest.approx(-30.0) and c["ci95"] == pytest.approx([-30.0, -30.0])
+    assert c["rank_biserial"] == -1.0 and c["p"] < 0.05 and c["n"] == 6
+    same = paired_change(none, none, rng, 500)
+    assert same["median_pct"] == 0.0 and same["p"] == 1.0 and same["rank_biserial"] == 0.0
+    gaps = paired_change([1.0, np.nan, 2.0], [2.0, 1.0, np.nan], rng, 100)
+    assert gaps["n"] == 1 and gaps["median_pct"] == pytest.approx(100.0)
+
+
+def test_study_seed_ranges_are_separate():
+    held = StudyConfig(n_novices=10).novices()
+    tune = StudyConfig(n_novices=10, held_out=False).novices()
+    assert not {s for _, _, s in held} & {s for _, _, s in tune}
+    assert {st for _, st, _ in held} == {s.name for s in nv.ALL_NOVICE_STYLES}
+    assert nv.HELD_OUT_STYLE.name not in {st for _, st, _ in tune}
+
+
+# --- expert-likeness -------------------------------------------------------------------------------------------------
+def test_likeness_classifier_cross_validates_and_separates():
+    from hysteroguide.instructor.likeness import LIKENESS_FEATURES, LikenessClassifier
+
+    rng = np.random.default_rng(0)
+    d = len(LIKENESS_FEATURES)
+    experts = rng.normal(0.0, 1.0, (25, d))
+    novices = rng.normal(0.0, 1.0, (12, d)) + 3.0  # well apart
+    x, y = np.vstack([experts, novices]), np.r_[np.ones(25), np.zeros(12)]
+    clf = LikenessClassifier.fit_features(x, y, np.random.default_rng(1))
+    assert clf.cv_accuracy >= 0.95 and clf.cv_folds == 5
+    assert clf.probability_of_features(experts[0]) > 0.9 and clf.probability_of_features(novices[0]) < 0.1
+    noise = LikenessClassifier.fit_features(rng.normal(size=(40, d)), rng.permutation(np.r_[np.ones(20),
+                                                                                          np.zeros(20)]),
+                                            np.random.default_rng(2))
+    assert noise.cv_accuracy < 0.8  # random labels: no better than chance, give or take
+    again = LikenessClassifier.from_dict(clf.to_dict())
+    assert again == clf
+
+
+def test_assess_uses_a_given_likeness_classifier(small_anatomy, small_cohort):
+    from hysteroguide.instructor import assess
+    from hysteroguide.instructor.likeness import LikenessClassifier, likeness_features
+
+    experts = list(small_cohort.trajectories)
+    pushed = [dataclasses.replace(t, force_n=t.force_n * 3.0) for t in experts]
+    x = np.stack([likeness_features(small_anatomy, t) for t in (*experts, *pushed)])
+    clf = LikenessClassifier.fit_features(x, np.r_[np.ones(2), np.zeros(2)], np.random.default_rng(0), folds=2)
+    a = assess(experts[0], small_cohort, likeness=clf)
+    b = assess(pushed[0], small_cohort, likeness=clf)
+    assert a.expert_likeness > 0.5 > b.expert_likeness
+    assert a.expert_likeness_cv_accuracy == clf.cv_accuracy and "cross-validated" in a.notes[0]
+
+
+# --- the command -----------------------------------------------------------------------------------------------------
+def test_instructor_evaluate_bad_input_exits_2_and_writes_nothing(small_demos, tmp_path):
+    from typer.testing import CliRunner
+
+    from hysteroguide.cli import app
+
+    root, _ = small_demos
+    bad_policy = tmp_path / "policy.pt"
+    bad_policy.write_text("not a policy")
+    full = tmp_path / "full"
+    full.mkdir()
+    (full / "x").write_text("x")
+    cases = [
+        (["--novices", "0", "--experts", str(root), "--policy", str(bad_policy)], "--novices"),
+        (["--experts", str(tmp_path / "no-demos"), "--policy", str(bad_policy)], "--experts"),
+        (["--experts", str(root), "--policy", str(bad_policy)], "policy"),
+        (["--experts", str(root), "--policy", str(tmp_path / "missing.pt")], "not found"),
+        (["--workers", "0", "--experts", str(root)], "--workers"),
+    ]
+    for i, (args, text) in enumerate(cases):
+        out = tmp_path / f"out{i}"
+        res = CliRunner().invoke(app, ["instructor", "evaluate", "--out", str(out), *args])
+        assert res.exit_code == 2, res.output
+        assert text in res.output and res.output.count("error:") == 1
+        assert not out.exists()
+    res = CliRunner().invoke(app, ["instructor", "evaluate", "--out", str(full), "--experts", str(root)])
+    assert res.exit_code == 2 and "already holds files" in res.output
+    assert sorted(p.name for p in full.iterdir()) == ["x"]
