@@ -224,7 +224,8 @@ def test_a_trial_streams_frames_ends_and_is_recorded_and_assessed(client, resour
     assert len(demos) == 1 and demos[0].outcome == "time_limit"
     traj = demos[0].load_trajectory()
     again = assess(traj, resources.cohort).to_dict()
-    assert again["metrics"]["max_force_N"]["value"] == pytest.approx(end["assessment"]["metrics"]["max_force_N"]["value"])
+    sent = end["assessment"]["metrics"]["max_force_N"]["value"]
+    assert again["metrics"]["max_force_N"]["value"] == pytest.approx(sent)
     assert end["summary"][0]["trial"] == 1
     assert client.get(end["files"]["assessment_html"] + f"?token={TOKEN}").status_code == 200
 
