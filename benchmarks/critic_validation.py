@@ -2,7 +2,7 @@
 
     python benchmarks/critic_validation.py [--policy FILE] [--experts DEMOS] [--json FILE]
                                            [--trials-dir DIR] [--record-only]
-                                           [--novice-trials 3] [--expert-trials 2] [--injections 8] [--seed 7]
+                                           [--novice-trials 2] [--expert-trials 1] [--injections 8] [--seed 7]
 
 The critic (``--policy``: its ``policy.pt``; default: the cached default policy of
 ``hysteroguide.evaluation.defaults``) is read with :func:`hysteroguide.agents.load_critic`, its opinion
@@ -12,7 +12,9 @@ default cohort), and then scored on attempts it has never seen:
 - **novices**: ``--novice-trials`` trials of each tuned novice style (``experts.novice.NOVICE_STYLES``; the held-out
   style is left to the instructor study), seeds ``novice_seed(seed, i)`` of this script's own ``--seed``;
 - **experts**: ``--expert-trials`` fresh trials of each of the five cohort styles, cohort seed ``--seed`` (the
-  demonstrations the critic and the reference were built from are cohort seed 0);
+  demonstrations the critic and the reference were built from are cohort seed 0). These decide tests 1-3. As a
+  secondary result (reported, deciding nothing) the same tests are computed with the cohort's own 25 trials in
+  their place, each scored against the reference without it (leave one trial out; the critic was trained on them);
 - **injected errors**: ``--injections`` expert attempts per error kind, each stopped 0.3 s after one error is
   injected at a random canal depth (4-20 mm): a *wall push* (full lateral translation, a random direction normal to
   the canal) or *aiming off axis* (full pitch and yaw increments, random signs, translation as the expert's).
@@ -205,9 +207,20 @@ def partial_spearman(x: np.ndarray, y: np.ndarray, control: np.ndarray) -> float
     return float(ex @ ey / np.sqrt((ex @ ex) * (ey @ ey)))
 
 
-def score_trials(opinion, trials: list[dict]) -> list[dict]:
+def cohort_loto(root: Path) -> list[dict]:
+    """The cohort's own trials, named as the fresh ones (``expert-STYLE-cohortN``), with their episode ids."""
+    from hysteroguide.datasets import load_demos
+
+    out = []
+    for ep in load_demos(root):
+        out.append({"name": f"expert-{ep.metadata.get('expert')}-cohort{ep.id}", "obs": ep.observations[:-1],
+                    "actions": ep.actions, "traj": ep.load_trajectory(), "episode": ep.id})
+    return out
+
+
+def score_trials(opinion, trials: list[dict], loto: bool = False) -> list[dict]:
     for tr in trials:
-        b = opinion.evaluate(tr["obs"], tr["actions"])
+        b = opinion.evaluate(tr["obs"], tr["actions"], exclude_episode=tr["episode"] if loto else None)
         tr["batch"] = b
         tr["features"] = step_features(opinion.anatomy, tr["obs"])
         ok = ~b.gated
@@ -329,8 +342,9 @@ def main() -> None:
     ap.add_argument("--json", type=Path, default=None)
     ap.add_argument("--trials-dir", type=Path, default=None)
     ap.add_argument("--record-only", action="store_true")
-    ap.add_argument("--novice-trials", type=int, default=3)
-    ap.add_argument("--expert-trials", type=int, default=2)
+    # small by default: on the 2-core machine a novice trial takes ~3 min, a slow expert's ~4 min, beside other work
+    ap.add_argument("--novice-trials", type=int, default=2)
+    ap.add_argument("--expert-trials", type=int, default=1)
     ap.add_argument("--injections", type=int, default=8)
     ap.add_argument("--seed", type=int, default=7)
     args = ap.parse_args()
@@ -361,6 +375,9 @@ def main() -> None:
     novices = score_trials(opinion, load_trials(trials_dir, "novice"))
     fresh = score_trials(opinion, load_trials(trials_dir, "expert"))
     injections = score_trials(opinion, load_trials(trials_dir, "inject"))
+    cohort_trials = score_trials(opinion, cohort_loto(experts_root), loto=True)
+    secondary = {"1_ranking": test_ranking(cohort_trials, novices), "2_auc": test_auc(cohort_trials, novices),
+                 "3_partial_correlation": test_partial(novices + cohort_trials, args.seed)}
     tests = {"1_ranking": test_ranking(fresh, novices), "2_auc": test_auc(fresh, novices),
              "3_partial_correlation": test_partial(novices + fresh, args.seed),
              "4_injected_errors": test_injections(injections), "5_gate_rate": test_gate(novices, fresh)}
@@ -373,7 +390,11 @@ def main() -> None:
         "seed": args.seed, "trials": {"novices": len(novices), "fresh_experts": len(fresh),
                                       "injections": len(injections)},
         "novice_outcomes": {t["name"]: t["outcome"] for t in novices},
-        "tests": tests, "build_s": build_s, "elapsed_s": time.perf_counter() - t_start,
+        "tests": tests,
+        "secondary_with_cohort_trials": {"what": "tests 1-3 with the cohort's 25 trials (leave one trial out) as the "
+                                                 "experts; reported only, they decide nothing",
+                                         "tests": secondary},
+        "build_s": build_s, "elapsed_s": time.perf_counter() - t_start,
         "machine": f"{platform.machine()}, {os.cpu_count()} cores, Python {platform.python_version()}",
         "command": "python benchmarks/critic_validation.py " + " ".join(
             f"--{k.replace('_', '-')} {v}" for k, v in (("novice_trials", args.novice_trials),

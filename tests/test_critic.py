@@ -146,3 +146,12 @@ def test_guidance_with_the_critic_is_deterministic_and_shown_only_when_allowed(r
                                         validation=CriticValidation.read(results)).validated
     with pytest.raises(ValueError, match="not found"):
         CriticValidation.read(tmp_path / "missing.json")
+
+
+def test_critic_config_is_validated():
+    from hysteroguide.instructor import CriticConfig
+
+    with pytest.raises(ValueError, match="distance_percentile"):
+        CriticConfig(distance_percentile=100.0)
+    with pytest.raises(ValueError, match="distance_folds"):
+        CriticConfig(distance_folds=1)

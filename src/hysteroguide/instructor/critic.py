@@ -35,7 +35,9 @@ Departures from §4.4, and why:
 
 Whether the opinion may be shown to trainees is decided by the validation tests of §4.4
 (``benchmarks/critic_validation.py``): :class:`CriticValidation` reads its results file, and the opinion counts as
-validated only when every test passed *for this critic* (the file names the critic's weight fingerprint).
+validated only when every test passed *for this critic* (the file names the critic's weight fingerprint). By
+default the opinion reads the checkout's committed results, ``docs/critic-validation.json`` (absent from an
+installed wheel: then it is not validated); pass ``validation=`` another file's verdict, or None for never.
 """
 
 from __future__ import annotations
@@ -55,6 +57,8 @@ from .cohort import ExpertCohort
 from .reference import MIN_BIN_SAMPLES, ExpertReference
 
 PROJECT_CHUNK = 2048  # points per call of the centreline projection (it builds a points x 600 table)
+VALIDATION_FILE = Path(__file__).resolve().parents[3] / "docs" / "critic-validation.json"  # in a checkout
+_DEFAULT = "default"
 
 
 @dataclass(frozen=True)
@@ -136,6 +140,14 @@ class CriticValidation:
     def applies_to(self, critic: PolicyCritic) -> bool:
         return self.fingerprint == critic.fingerprint()
 
+    @classmethod
+    def committed(cls) -> CriticValidation | None:
+        """The checkout's ``docs/critic-validation.json``, or None when there is none (or it is unreadable)."""
+        try:
+            return cls.read(VALIDATION_FILE)
+        except ValueError:
+            return None
+
 
 def depth_of(anatomy: Anatomy, obs: np.ndarray) -> np.ndarray:
     """Canal depth (mm, arc length along the centreline) of the tip of each observation."""
@@ -150,12 +162,13 @@ class CriticOpinion:
     """The critic's opinion of a person's steps (see the module doc), from a critic and the expert cohort.
 
     ``expert_obs`` / ``expert_actions`` / ``expert_episodes``: the cohort's demonstration transitions (one row per
-    step; the episode id of each). ``validation``: the validation results, or None (never validated).
+    step; the episode id of each). ``validation``: the validation verdict (default: the checkout's committed
+    one, see the module doc), or None (never validated).
     """
 
     def __init__(self, critic: PolicyCritic, anatomy: Anatomy, reference: ExpertReference, expert_obs: np.ndarray,
                  expert_actions: np.ndarray, expert_episodes: np.ndarray, *, config: CriticConfig | None = None,
-                 validation: CriticValidation | None = None) -> None:
+                 validation: CriticValidation | None | str = _DEFAULT) -> None:
         self.critic = critic
         self.anatomy = anatomy
         self.config = c = config or CriticConfig()
@@ -200,13 +213,15 @@ class CriticOpinion:
         self.distance_threshold = float(np.percentile(own, c.distance_percentile))
         self._tree = cKDTree(x)
         self.n_agent_states, self.n_expert_states = len(agent), len(obs)
+        if isinstance(validation, str):  # the default: the committed verdict
+            validation = CriticValidation.committed()
         self.validation = validation
         self.validated = bool(validation is not None and validation.passed and validation.applies_to(critic))
 
     @classmethod
     def from_demos(cls, critic: PolicyCritic, cohort: ExpertCohort, demos_root: str | Path, *,
                    config: CriticConfig | None = None,
-                   validation: CriticValidation | None = None) -> CriticOpinion:
+                   validation: CriticValidation | None | str = _DEFAULT) -> CriticOpinion:
         """The opinion against the cohort of a demonstration dataset folder (the one ``cohort`` was read from)."""
         from ..datasets import load_demos
 
