@@ -57,6 +57,10 @@ def window_score(exceed: list[dict[str, float]], config: InstructorConfig) -> tu
 
 @dataclass(frozen=True)
 class Guidance:
+    """The guidance of one step (see the module doc). ``critic`` is the critic's opinion (None without a critic);
+    ``show_critic`` is True only in the research view or for a critic that passed the §4.4 validation; a gated
+    opinion (``critic.gated``) is shown as "no opinion"."""
+
     time_s: float
     cues: str  # the cue set of this trial (see FadingSchedule): what the page should show
     force_n: float
