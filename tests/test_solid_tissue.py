@@ -2,19 +2,17 @@
 
 from __future__ import annotations
 
-import dataclasses
-
 import numpy as np
 import pytest
 
 from hysteroguide.anatomy import AnatomyParams, build_anatomy
-from hysteroguide.anatomy.model import SurfaceMesh
 from hysteroguide.envs.cervical_passage import CervicalPassageEnv
 from hysteroguide.envs.config import EnvConfig
 from hysteroguide.envs.scripted import CentrelinePolicy
 from hysteroguide.physics import ScopePose
 from hysteroguide.physics.failure import FailureMonitor
 from hysteroguide.physics.fem_sim import FemTissueSim
+from hysteroguide.physics.material_test import block_specimen
 from hysteroguide.physics.surface import FACET_SLACK_M, FACET_TOLERANCE_MAX_M
 from hysteroguide.trajectory import Trajectory
 
@@ -26,30 +24,7 @@ ANTEFLEXED_STENOTIC = AnatomyParams(flexion_angle_deg=100, stenosis_factor=0.6)
 def _block_anatomy(base, h_mm: float):
     """A 10 x 12 x 12 mm block (x from 0 to 10 mm) of 30 kPa tissue, its back face clamped, meshed with cubes
     of side ``h_mm`` split into 6 tetrahedra each; its boundary is the collision surface (no lumen)."""
-    n = (int(round(10 / h_mm)), int(round(12 / h_mm)), int(round(12 / h_mm)))
-    axes = [np.linspace(lo, hi, k + 1) * MM for (lo, hi), k in zip(((0, 10), (-6, 6), (-6, 6)), n, strict=True)]
-    grid = np.stack(np.meshgrid(*axes, indexing="ij"), -1).reshape(-1, 3)
-    idx = np.arange(len(grid)).reshape(n[0] + 1, n[1] + 1, n[2] + 1)
-    kuhn = [(0, 1, 3, 7), (0, 1, 5, 7), (0, 2, 3, 7), (0, 2, 6, 7), (0, 4, 5, 7), (0, 4, 6, 7)]
-    tets = []
-    for i in range(n[0]):
-        for j in range(n[1]):
-            for k in range(n[2]):
-                c = [idx[i + (b & 1), j + ((b >> 1) & 1), k + ((b >> 2) & 1)] for b in range(8)]
-                tets += [[c[a] for a in t] for t in kuhn]
-    tets = np.array(tets, dtype=np.int64)
-    x = grid[tets]
-    vol = np.einsum("ij,ij->i", np.cross(x[:, 1] - x[:, 0], x[:, 2] - x[:, 0]), x[:, 3] - x[:, 0])
-    tets[vol < 0] = tets[vol < 0][:, [0, 2, 1, 3]]
-    faces = np.sort(np.concatenate([tets[:, [0, 1, 2]], tets[:, [0, 1, 3]], tets[:, [0, 2, 3]], tets[:, [1, 2, 3]]]),
-                    axis=1)
-    uniq, count = np.unique(faces, axis=0, return_counts=True)
-    empty = SurfaceMesh(np.zeros((0, 3)), np.zeros((0, 3), dtype=np.int64), np.zeros(0, dtype=np.int64),
-                        np.zeros((0, 4)))
-    return dataclasses.replace(
-        base, nodes=grid, tets=tets, young_modulus_pa=np.full(len(tets), 30e3),
-        anchored=np.isclose(grid[:, 0], 10 * MM), support_stiffness_n_m=np.zeros(len(grid)),
-        inner_faces=np.zeros((0, 3), dtype=np.int64), outer_faces=uniq[count == 1], collision=empty)
+    return block_specimen(base, h_mm=h_mm, clamp_back=True)
 
 
 @pytest.mark.parametrize("h_mm", [1.0, 3.0, 6.0])  # mesh size 0.4x, 1.2x and 2.4x the 2.5 mm scope radius

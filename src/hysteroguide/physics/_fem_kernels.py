@@ -96,6 +96,44 @@ def _extract_rotation(A, q, R, max_iter):
 
 
 @njit(cache=_CACHE, fastmath=True)
+def _local_displacement(e, x, rest, tets, Dm_inv, quats, F, R, loc, max_iter):
+    """R_e (warm-started polar rotation of F = Ds Dm^-1) and loc = R_e^T x_e - X_e (12,), the element's
+    displacement in its unrotated frame."""
+    n0 = tets[e, 0]
+    for r in range(3):
+        for c in range(3):
+            acc = 0.0
+            for k in range(3):
+                acc += (x[tets[e, k + 1], r] - x[n0, r]) * Dm_inv[e, k, c]
+            F[r, c] = acc
+    _extract_rotation(F, quats[e], R, max_iter)
+    for a in range(4):
+        na = tets[e, a]
+        for i in range(3):
+            acc = 0.0
+            for r in range(3):
+                acc += R[r, i] * x[na, r]
+            loc[3 * a + i] = acc - rest[na, i]
+
+
+@njit(cache=_CACHE, fastmath=True)
+def _scatter_force(e, tets, K, R, loc, fl, out):
+    """out -= R_e K_e loc."""
+    for i in range(12):
+        acc = 0.0
+        for j in range(12):
+            acc += K[e, i, j] * loc[j]
+        fl[i] = acc
+    for a in range(4):
+        na = tets[e, a]
+        for r in range(3):
+            acc = 0.0
+            for i in range(3):
+                acc += R[r, i] * fl[3 * a + i]
+            out[na, r] -= acc
+
+
+@njit(cache=_CACHE, fastmath=True)
 def corotational_forces(x, rest, tets, K, Dm_inv, quats, out, max_iter):
     """out = sum_e -R_e K_e (R_e^T x_e - X_e); updates the per-element rotation quaternions (warm start).
 
@@ -103,40 +141,46 @@ def corotational_forces(x, rest, tets, K, Dm_inv, quats, out, max_iter):
     and 3 iterations track it (peak forces agree with the converged rotation to 1e-4 N); static queries
     converge fully."""
     out[:] = 0.0
-    m = tets.shape[0]
     F = np.empty((3, 3))
     R = np.empty((3, 3))
     loc = np.empty(12)
     fl = np.empty(12)
-    for e in range(m):
-        n0 = tets[e, 0]
-        # deformation gradient F = Ds Dm^-1
-        for r in range(3):
-            for c in range(3):
-                acc = 0.0
-                for k in range(3):
-                    acc += (x[tets[e, k + 1], r] - x[n0, r]) * Dm_inv[e, k, c]
-                F[r, c] = acc
-        _extract_rotation(F, quats[e], R, max_iter)
-        for a in range(4):
-            na = tets[e, a]
-            for i in range(3):
-                acc = 0.0
-                for r in range(3):
-                    acc += R[r, i] * x[na, r]
-                loc[3 * a + i] = acc - rest[na, i]
-        for i in range(12):
-            acc = 0.0
+    for e in range(tets.shape[0]):
+        _local_displacement(e, x, rest, tets, Dm_inv, quats, F, R, loc, max_iter)
+        _scatter_force(e, tets, K, R, loc, fl, out)
+
+
+@njit(cache=_CACHE, fastmath=True)
+def viscoelastic_forces(x, rest, tets, K, Dm_inv, quats, out, max_iter, hist, u_prev, decay, gain, g_inf, update,
+                        predict):
+    """Generalized-Maxwell co-rotational forces (physics/tissue.py): K is the instantaneous stiffness (E0).
+
+    Per element the local displacement u = R^T x - X (the unrotated frame: objective, no rotation of history).
+    With ``update`` (once per time level) each branch's history s_i (M, B, 12; displacement units, so that
+    K s_i is the branch's force) takes the strain increment since the last level,
+    s_i <- a_i s_i + b_i g_i (u - u_prev), and u_prev <- u. The force for the coming step is
+    -R K (g_inf u + sum_i a_i s_i) with ``predict`` (the explicit part of the coming step; the rest of the
+    step's response, c K du, is the implicit matrix's), else the force at this level, -R K (g_inf u + sum_i s_i)."""
+    out[:] = 0.0
+    F = np.empty((3, 3))
+    R = np.empty((3, 3))
+    loc = np.empty(12)
+    eff = np.empty(12)
+    fl = np.empty(12)
+    nb = decay.shape[0]
+    for e in range(tets.shape[0]):
+        _local_displacement(e, x, rest, tets, Dm_inv, quats, F, R, loc, max_iter)
+        for j in range(12):
+            eff[j] = g_inf * loc[j]
+        for b in range(nb):
             for j in range(12):
-                acc += K[e, i, j] * loc[j]
-            fl[i] = acc
-        for a in range(4):
-            na = tets[e, a]
-            for r in range(3):
-                acc = 0.0
-                for i in range(3):
-                    acc += R[r, i] * fl[3 * a + i]
-                out[na, r] -= acc
+                if update:
+                    hist[e, b, j] = decay[b] * hist[e, b, j] + gain[b] * (loc[j] - u_prev[e, j])
+                eff[j] += (decay[b] if predict else 1.0) * hist[e, b, j]
+        if update:
+            for j in range(12):
+                u_prev[e, j] = loc[j]
+        _scatter_force(e, tets, K, R, eff, fl, out)
 
 
 @njit(cache=_CACHE, fastmath=True)

@@ -1,4 +1,6 @@
-"""Co-rotational linear FEM of the tissue, implicit Euler with a matrix factorised once.
+"""Co-rotational linear FEM of the tissue, implicit Euler with a matrix factorised once; elastic or
+generalized-Maxwell viscoelastic (:mod:`.tissue`: the history per element in its unrotated frame, the matrix's
+K0 scaled by the within-step stiffness c, still factorised once).
 
 Time step (backward Euler, linearised about the current state with the rest stiffness K0):
 
@@ -21,6 +23,7 @@ import scipy.sparse.linalg as spla
 
 from ..anatomy import Anatomy
 from . import _fem_kernels as kern
+from .tissue import TissueModel
 
 ROTATION_ITERATIONS_PER_STEP = 3
 RUNAWAY_DISPLACEMENT_M = 0.05  # 5 cm of tissue displacement is not a cervix any more: report instability
@@ -57,15 +60,20 @@ def corotational_force(x: np.ndarray, rest: np.ndarray, tets: np.ndarray, K_e: n
 class CorotationalFEM:
     """Tissue state (positions, velocities, element rotations) and the pre-factorised implicit system."""
 
-    def __init__(self, anatomy: Anatomy, dt: float, *, rayleigh_mass: float = 0.0) -> None:
+    def __init__(self, anatomy: Anatomy, dt: float, *, rayleigh_mass: float = 0.0,
+                 tissue: TissueModel | None = None) -> None:
         p = anatomy.params
         self.anatomy = anatomy
         self.dt = dt
+        self.tissue = tissue or TissueModel()
         self.rest = np.ascontiguousarray(anatomy.nodes, dtype=np.float64)
         self.tets = np.ascontiguousarray(anatomy.tets, dtype=np.int64)
         n = len(self.rest)
-        self.K_e, self.Dm_inv, self.volumes = element_matrices(self.rest, self.tets, anatomy.young_modulus_pa,
-                                                               p.poisson_ratio)
+        visco = self.tissue.viscoelastic
+        series = self.tissue.series
+        # viscoelastic: the anatomy's moduli are E(1 s); the elements carry E0 (tissue.py)
+        young = anatomy.young_modulus_pa * (series.instantaneous_over_anchor() if visco else 1.0)
+        self.K_e, self.Dm_inv, self.volumes = element_matrices(self.rest, self.tets, young, p.poisson_ratio)
         if np.any(self.volumes <= 0):
             raise ValueError("mechanical mesh has degenerate tetrahedra")
         # lumped mass: a quarter of each element's mass to each node
@@ -73,10 +81,14 @@ class CorotationalFEM:
         np.add.at(self.mass, self.tets.ravel(), np.repeat(p.density_kg_m3 * self.volumes / 4, 4))
         self.support = np.asarray(anatomy.support_stiffness_n_m, dtype=np.float64)
         self.K0 = assemble_stiffness(self.K_e, self.tets, n)
-        beta = p.rayleigh_stiffness_s
+        beta = self.tissue.rayleigh_stiffness_s if visco else p.rayleigh_stiffness_s
+        self.beta = beta
+        self.step_stiffness = series.step_stiffness(dt) if visco else 1.0  # c: the within-step response of K0
+        self._decay = series.decay(dt) if visco else np.zeros(0)
+        self._gain = series.history_gain(dt) if visco else np.zeros(0)
         mass3 = np.repeat(self.mass, 3)
         Ks = sp.diags(np.repeat(self.support, 3))
-        A = sp.diags((1 + rayleigh_mass * dt) * mass3) + (beta * dt + dt * dt) * (self.K0 + Ks)
+        A = sp.diags((1 + rayleigh_mass * dt) * mass3) + (beta * dt + dt * dt) * (self.step_stiffness * self.K0 + Ks)
         self.free_nodes = ~np.asarray(anatomy.anchored, dtype=bool)
         self.free_dofs = np.flatnonzero(np.repeat(self.free_nodes, 3))
         self._all_free = bool(self.free_nodes.all())
@@ -93,16 +105,39 @@ class CorotationalFEM:
         self.quats = np.zeros((len(self.tets), 4))
         self.quats[:, 0] = 1.0
         self._f = np.zeros_like(self.rest)
+        self.history = np.zeros((len(self.tets), len(self._decay), 12))  # per element and branch (unrotated)
+        self._u_prev = np.zeros((len(self.tets), 12))
+        self._new_level = True  # the history takes the next time level's strain at the next force pass
 
     def elastic_forces(self, x: np.ndarray | None = None, *, converge: bool = False) -> np.ndarray:
         """Co-rotational elastic forces plus support springs at ``x`` (default: the current state), N.
 
         In time stepping the element rotations are tracked with a few warm-started iterations per step;
         ``converge=True`` iterates each to convergence (for a static query of an arbitrary state)."""
+        stepping = x is None and not converge
         x = self.x if x is None else np.ascontiguousarray(x, dtype=np.float64)
-        kern.corotational_forces(x, self.rest, self.tets, self.K_e, self.Dm_inv, self.quats, self._f,
-                                 60 if converge else ROTATION_ITERATIONS_PER_STEP)
+        iters = 60 if converge else ROTATION_ITERATIONS_PER_STEP
+        if self.tissue.viscoelastic:
+            update = stepping and self._new_level
+            if update:
+                self._new_level = False
+            kern.viscoelastic_forces(x, self.rest, self.tets, self.K_e, self.Dm_inv, self.quats, self._f, iters,
+                                     self.history, self._u_prev, self._decay, self._gain,
+                                     self.tissue.series.g_inf, update, stepping)
+        else:
+            kern.corotational_forces(x, self.rest, self.tets, self.K_e, self.Dm_inv, self.quats, self._f, iters)
         return self._f - self.support[:, None] * (x - self.rest)
+
+    def material_level(self, x: np.ndarray, *, max_iter: int = 60) -> np.ndarray:
+        """Virtual material test: the tissue is at ``x`` at the next time level (dt after the last one); the
+        history takes the strain increment and the elastic forces at that level are returned (no dynamics)."""
+        self.x = np.ascontiguousarray(x, dtype=np.float64)
+        if not self.tissue.viscoelastic:
+            return self.elastic_forces(self.x, converge=True)
+        kern.viscoelastic_forces(self.x, self.rest, self.tets, self.K_e, self.Dm_inv, self.quats, self._f, max_iter,
+                                 self.history, self._u_prev, self._decay, self._gain, self.tissue.series.g_inf,
+                                 True, False)
+        return self._f - self.support[:, None] * (self.x - self.rest)
 
     # --- solves ----------------------------------------------------------------------------------------
     def solve(self, rhs: np.ndarray) -> np.ndarray:
@@ -132,6 +167,7 @@ class CorotationalFEM:
     def advance(self, v_new: np.ndarray) -> None:
         self.v = v_new
         self.x = self.x + self.dt * v_new
+        self._new_level = True
 
     def check_finite(self) -> str | None:
         """None when the state is sane, else a one-line reason."""

@@ -10,6 +10,7 @@ from .contact import CONTACT_MARGIN_M, PENETRATION_TOLERANCE_M, ContactSolution,
 from .failure import FailureMonitor, TissueFailure
 from .fem import CorotationalFEM
 from .scope import RigidScope, rotate
+from .tissue import TissueModel
 from .types import PHYSICS_DT_S, ScopeParams, ScopePose, SimulationUnstable, StepResult
 
 DEPTH_SAMPLES_BEHIND_CENTRE_M = (0.0, 2.5e-3, 5.0e-3, 7.5e-3)  # the distal 10 mm of the scope, with the apex
@@ -21,11 +22,13 @@ class FemTissueSim:
     then the corrected velocities (one more back-substitution) and the position update; then the tissue-failure
     check (:mod:`.failure`)."""
 
-    def __init__(self, anatomy: Anatomy, scope: ScopeParams | None = None, dt: float = PHYSICS_DT_S) -> None:
+    def __init__(self, anatomy: Anatomy, scope: ScopeParams | None = None, dt: float = PHYSICS_DT_S, *,
+                 tissue: TissueModel | None = None) -> None:
         self.anatomy = anatomy
         self.scope = scope or ScopeParams()
         self.dt = float(dt)
-        self.fem = CorotationalFEM(anatomy, self.dt)
+        self.tissue = tissue or TissueModel()
+        self.fem = CorotationalFEM(anatomy, self.dt, tissue=self.tissue)
         self.body = RigidScope(self.scope, self.dt)
         self.contact = ScopeContact(self.fem, self.scope, anatomy.params.friction_coefficient)
         self.monitor = FailureMonitor(anatomy)

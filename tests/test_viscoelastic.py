@@ -1,0 +1,124 @@
+"""The generalized-Maxwell (Prony) co-rotational tissue against closed forms (issue 12): relaxation after a ramp,
+the virtual DMA, objectivity under rigid rotation, a fixed-matrix free-vibration stability run; and bad
+parameters refused with the field named."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from hysteroguide.physics.material_test import UniaxialTest, block_specimen, dma, elastic_reference_force
+from hysteroguide.physics.tissue import PRONY_SETS, PronySeries, TissueModel
+
+DT = 1.0 / 150.0
+
+
+@pytest.fixture(scope="module")
+def block(small_anatomy):
+    return block_specimen(small_anatomy, h_mm=3.0)
+
+
+@pytest.mark.parametrize("series", [PRONY_SETS["central"], PRONY_SETS["high"],
+                                    PronySeries("SLS", 0.4, (0.6,), (0.5,))])
+@pytest.mark.parametrize("ramp_steps", [1, 15])
+def test_relaxation_after_a_ramp_follows_the_closed_form(block, series, ramp_steps):
+    """1 % strain ramped over ``ramp_steps`` steps, then held 8 s: the exponential update is exact for strain
+    linear within a step, so the force follows sigma(t) = (eps0/t_r)[E_inf t_r + sum E_i tau_i (...)] (§5.1)."""
+    eps0 = 0.01
+    test = UniaxialTest(block, TissueModel("viscoelastic", series), DT)
+    n = int(8.0 / DT)
+    k = np.arange(1, n + 1)
+    f = test.run(eps0 * np.minimum(k / ramp_steps, 1.0))
+    ref = elastic_reference_force(block, eps0, series.instantaneous_over_anchor())
+    closed = series.ramp_response(k * DT, ramp_steps * DT)
+    assert np.max(np.abs(f / ref - closed) / closed) < 0.005
+    assert f[-1] / f[ramp_steps - 1] < 0.75  # it does relax
+
+
+@pytest.mark.parametrize("freq_hz", [0.1, 1.0, 3.0, 10.0])
+def test_virtual_dma_matches_the_storage_and_loss_moduli(block, freq_hz):
+    series = PRONY_SETS["central"]
+    e1, e2 = dma(block, TissueModel("viscoelastic", series), freq_hz, dt=DT, cycles=4 if freq_hz < 1 else 8,
+                 settle_cycles=2 if freq_hz < 1 else 4)
+    c1, c2 = series.storage_loss(freq_hz)
+    assert e1 == pytest.approx(float(c1), rel=0.02)
+    assert e2 == pytest.approx(float(c2), rel=0.02)
+
+
+def test_the_spectrum_is_in_the_measured_range():
+    """Against the data (reference §1): E' rises 0.13-0.20 per decade over 0.1-10 Hz; tan(delta) at 1 Hz in
+    0.2-0.45 (Kiss 2006; Ultrason Imaging 2010)."""
+    series = PRONY_SETS["central"]
+    e1, e2 = series.storage_loss(np.array([0.1, 10.0]))
+    slope = float(np.log10(e1[1] / e1[0]) / 2.0)
+    assert 0.13 <= slope <= 0.20
+    s1, l1 = series.storage_loss(1.0)
+    assert 0.2 <= float(l1 / s1) <= 0.45
+
+
+def _rot_z(angle):
+    c, s = np.cos(angle), np.sin(angle)
+    return np.array([[c, -s, 0.0], [s, c, 0.0], [0.0, 0.0, 1.0]])
+
+
+def test_a_rigidly_rotated_prestrained_block_relaxes_as_the_unrotated_one(block):
+    """Objectivity: 1 % strain in one step, then the block turned rigidly by 90 degrees over 0.5 s while it
+    relaxes; the force turns with it and its magnitude follows the unrotated curve (history in the unrotated frame)."""
+    tissue = TissueModel("viscoelastic", PRONY_SETS["central"])
+    still, turning = UniaxialTest(block, tissue, DT), UniaxialTest(block, tissue, DT)
+    n = int(1.0 / DT)
+    for k in range(1, n + 1):
+        angle = 0.5 * np.pi * min(k * DT / 0.5, 1.0)
+        a = still.force(0.01)
+        b = turning.force(0.01, _rot_z(angle))
+        assert np.linalg.norm(b) == pytest.approx(np.linalg.norm(a), rel=1e-6)
+        assert np.allclose(_rot_z(angle).T @ b, a, rtol=1e-6, atol=1e-6 * np.linalg.norm(a))  # rotation tol 1e-7 rad
+
+
+def test_a_rigid_rotation_of_an_unstrained_block_stays_stress_free(block):
+    test = UniaxialTest(block, TissueModel("viscoelastic", PRONY_SETS["high"]), DT)
+    scale = abs(elastic_reference_force(block, 0.01, PRONY_SETS["high"].instantaneous_over_anchor()))
+    for k in range(1, 76):
+        f = test.fem.material_level(test.positions(0.0, _rot_z(np.pi * k / 75)))
+        assert np.abs(f).max() < 1e-9 * scale
+
+
+@pytest.mark.parametrize("series", ["low"])  # the least damped set
+def test_free_vibration_with_the_fixed_matrix_does_not_gain_energy(small_anatomy, series):
+    """10^4 steps of the free small cervix (beta = 0.01 s) after a velocity kick: the energy decays."""
+    from hysteroguide.physics.fem import CorotationalFEM
+
+    fem = CorotationalFEM(small_anatomy, DT, tissue=TissueModel.named("viscoelastic", series))
+    rng = np.random.default_rng(0)
+    free = fem.free_nodes
+    fem.v[free] = rng.normal(scale=0.02, size=(int(free.sum()), 3))  # 2 cm/s random kick
+
+    def kinetic():
+        return 0.5 * float((fem.mass[:, None] * fem.v ** 2).sum())
+
+    e0 = kinetic()
+    peak_late = 0.0
+    for k in range(10_000):
+        fem.advance(fem.predict_velocity(fem.elastic_forces()))
+        if k >= 5000:
+            peak_late = max(peak_late, kinetic())
+    assert fem.check_finite() is None
+    assert peak_late < 0.1 * e0
+
+
+@pytest.mark.parametrize("kwargs, field", [
+    (dict(g_inf=-0.1, g=(1.1,), tau_s=(1.0,)), "g_inf"),
+    (dict(g_inf=0.5, g=(0.6,), tau_s=(1.0,)), "must be 1"),
+    (dict(g_inf=0.5, g=(0.5,), tau_s=(0.0,)), "tau_s[0]"),
+    (dict(g_inf=0.5, g=(0.5, 0.0), tau_s=(1.0,)), "same"),
+])
+def test_bad_prony_parameters_are_refused(kwargs, field):
+    with pytest.raises(ValueError, match=field.replace("[", r"\[").replace("]", r"\]")):
+        PronySeries("bad", **kwargs)
+
+
+def test_unknown_tissue_model_or_set_is_refused():
+    with pytest.raises(ValueError, match="tissue='rubber'"):
+        TissueModel("rubber")
+    with pytest.raises(ValueError, match="tissue set 'soft'"):
+        TissueModel.named("viscoelastic", "soft")
