@@ -122,3 +122,26 @@ def test_unknown_tissue_model_or_set_is_refused():
         TissueModel("rubber")
     with pytest.raises(ValueError, match="tissue set 'soft'"):
         TissueModel.named("viscoelastic", "soft")
+
+
+def test_scripted_passage_on_viscoelastic_tissue_reaches_the_cavity_without_penetration(small_anatomy):
+    from hysteroguide.physics.fem_sim import FemTissueSim
+    from hysteroguide.physics.insertion import run_insertion
+    from hysteroguide.physics.surface import FACET_SLACK_M, FACET_TOLERANCE_MAX_M
+
+    rec = run_insertion(FemTissueSim(small_anatomy, tissue=TissueModel.named("viscoelastic", "central")))
+    assert rec.reached_cavity and rec.finite
+    assert rec.max_penetration_m.max() < FACET_TOLERANCE_MAX_M + FACET_SLACK_M + 0.01e-3  # as the elastic test
+
+
+def test_the_env_with_viscoelastic_tissue_passes_check_env(small_params):
+    from gymnasium.utils.env_checker import check_env
+
+    from hysteroguide.envs.cervical_passage import CervicalPassageEnv
+    from hysteroguide.envs.config import EnvConfig
+
+    env = CervicalPassageEnv(small_params, config=EnvConfig(tissue="viscoelastic", tissue_set="high"))
+    assert env.sim.tissue.viscoelastic and env.sim.tissue.series.name == "high"
+    check_env(env, skip_render_check=True)
+    with pytest.raises(ValueError, match="EnvConfig.tissue='jelly'"):
+        EnvConfig(tissue="jelly")

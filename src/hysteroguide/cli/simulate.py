@@ -17,11 +17,23 @@ def simulate(
     set_: SetOpt = None,
     backend: Annotated[str, typer.Option(help="Tissue backend: fem (ours) or mujoco (reference).")] = "fem",
     speed_mm_s: Annotated[float, typer.Option(help="Insertion speed along the centreline (mm/s).")] = 4.0,
+    tissue: Annotated[str, typer.Option(help="FEM tissue model: elastic (the default until the cohort is "
+                                             "recalibrated, issue 12) or viscoelastic (Prony series).")] = "elastic",
+    tissue_set: Annotated[str, typer.Option(help="Prony set of the viscoelastic tissue: low, central or "
+                                                 "high.")] = "central",
     json_path: Annotated[Path | None, typer.Option("--json", help="Also write the summary JSON here.")] = None,
 ) -> None:
     """Scripted insertion along the centreline (pivoting at the external os) until the tip is in the cavity."""
+    from ..physics.tissue import PRONY_SETS, TISSUE_MODELS, TissueModel
+
     if backend not in ("fem", "mujoco"):
         fail(f"--backend {backend!r}: allowed values are fem, mujoco")
+    if tissue not in TISSUE_MODELS:
+        fail(f"--tissue {tissue!r}: allowed values are {', '.join(TISSUE_MODELS)}")
+    if tissue_set not in PRONY_SETS:
+        fail(f"--tissue-set {tissue_set!r}: allowed values are {', '.join(PRONY_SETS)}")
+    if backend == "mujoco" and tissue != "elastic":
+        fail("--tissue viscoelastic needs --backend fem (the MuJoCo reference backend is elastic)")
     if not 0.5 <= speed_mm_s <= 50.0:
         fail(f"--speed-mm-s {speed_mm_s:g} must be in [0.5, 50] mm/s")
     params = load_params(anatomy, set_)
@@ -35,7 +47,7 @@ def simulate(
     from ..report.figures import insertion_figure
 
     with console.status(f"Setting up the {backend} backend…"):
-        sim = sim_cls(anat)
+        sim = sim_cls(anat, tissue=TissueModel.named(tissue, tissue_set)) if backend == "fem" else sim_cls(anat)
     with progress_bar() as bar:
         task = bar.add_task("physics steps", total=None)
 
@@ -44,7 +56,8 @@ def simulate(
                 bar.update(task, completed=done, total=total)
 
         record = run_insertion(sim, speed_m_s=speed_mm_s * 1e-3, progress=tick)
-    summary = record.summary(anat, backend)
+    summary = {**record.summary(anat, backend), "tissue": tissue,
+               **({"tissue_set": tissue_set} if tissue == "viscoelastic" else {})}
     savez(out / "record.npz", **record.arrays())
     insertion_figure(anat, record.time_s, record.force_n, record.tip_m, out / "force.png",
                      title=f"Scripted insertion ({backend}): peak {summary['peak_force_N']:.2f} N")

@@ -164,8 +164,10 @@ class CervicalPassageEnv(gym.Env):
         anatomy = build_anatomy(params)
         if self.backend == "fem":
             from ..physics.fem_sim import FemTissueSim
+            from ..physics.tissue import TissueModel
 
-            sim: TissueSim = FemTissueSim(anatomy)
+            sim: TissueSim = FemTissueSim(anatomy, tissue=TissueModel.named(self.config.tissue,
+                                                                           self.config.tissue_set))
         else:
             from ..physics.mujoco_backend import MujocoTissueSim
 
