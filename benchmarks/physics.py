@@ -11,6 +11,7 @@ from __future__ import annotations
 
 import argparse
 import cProfile
+import functools
 import os
 import platform
 import pstats
@@ -26,9 +27,11 @@ import numpy as np  # noqa: E402
 from hysteroguide.anatomy import AnatomyParams, build_anatomy  # noqa: E402
 from hysteroguide.physics import run_insertion  # noqa: E402
 from hysteroguide.physics.fem_sim import FemTissueSim  # noqa: E402
+from hysteroguide.physics.tissue import TissueModel  # noqa: E402
 
 PHASES = {
     "corotational_forces": "elastic forces (numba)",
+    "viscoelastic_forces": "elastic forces (numba)",
     "solve' of 'SuperLU": "sparse back-substitutions (2 per step)",
     "assemble_contact": "contact rows + Delassus operator (numba)",
     "pgs_friction": "frictional contact solve, PGS (numba)",
@@ -41,8 +44,10 @@ PHASES = {
 }
 
 
-def backends() -> dict[str, type]:
-    out: dict[str, type] = {"fem": FemTissueSim}
+def backends() -> dict[str, object]:
+    """Name -> sim factory: our FEM with the elastic and with the viscoelastic tissue (issue 12), MuJoCo flex."""
+    out: dict[str, object] = {"fem": FemTissueSim,
+                              "fem-visco": functools.partial(FemTissueSim, tissue=TissueModel.named("viscoelastic"))}
     try:
         from hysteroguide.physics.mujoco_backend import MujocoTissueSim
 
@@ -130,12 +135,12 @@ def main() -> int:
             rows.append({"backend": name, "n_tetrahedra": anatomy.n_tetrahedra, **measure(cls, anatomy, args.runs)})
     print(f"\nmachine: {platform.processor() or platform.machine()}, {os.cpu_count()} cores, "
           f"Python {platform.python_version()}, one thread; dt = 1/150 s, scripted insertion to the cavity\n")
-    head = (f"{'backend':8} {'tets':>6} {'steps/s (median)':>17} {'runs':>22} {'peak F (N)':>11} "
+    head = (f"{'backend':9} {'tets':>6} {'steps/s (median)':>17} {'runs':>22} {'peak F (N)':>11} "
             f"{'max pen (mm)':>13} {'cavity':>7}")
     print(head)
     print("-" * len(head))
     for r in rows:
-        print(f"{r['backend']:8} {r['n_tetrahedra']:6d} {r['steps_per_second']:17.1f} "
+        print(f"{r['backend']:9} {r['n_tetrahedra']:6d} {r['steps_per_second']:17.1f} "
               f"{str(r['steps_per_second_runs']):>22} {r['peak_force_N']:11.3f} {r['max_penetration_mm']:13.5f} "
               f"{str(r['reached_cavity']):>7}")
     for size in sorted({r["n_tetrahedra"] for r in rows}, reverse=True):
