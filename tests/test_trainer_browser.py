@@ -135,7 +135,12 @@ def test_a_scripted_trial_ends_with_its_assessment(server, page):
     _, url = server
     _start(page, url)
     page.keyboard.down("KeyW")
-    page.wait_for_function("window.__hg.state === 'ended'", timeout=90_000)
+    try:
+        page.wait_for_function("window.__hg.state === 'ended'", timeout=90_000)
+    except Exception:
+        raise AssertionError(page.evaluate("JSON.stringify({s: window.__hg.state, m: window.__hg.messages, "
+                                           "h: window.__hg.lastHeader && window.__hg.lastHeader.t, "
+                                           "st: document.getElementById('status').textContent})")) from None
     page.keyboard.up("KeyW")
     assert page.is_visible("#end-screen")
     rows = page.locator("#end-screen table.metrics tr").count()

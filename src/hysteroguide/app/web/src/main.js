@@ -1,5 +1,4 @@
 // The trainer page: connects (through the worker), draws each frame it is handed, sends the person's input.
-import { Views } from './scene.js';
 import { Hud } from './hud.js';
 import { Input } from './input.js';
 import { showAssessment, drawCurve } from './report.js';
@@ -14,12 +13,11 @@ const stats = { framesDrawn: 0, framesReceived: 0, lastHeader: null, drawMs: [],
   lastTrialEnd: null, inputSent: 0 };
 window.__hg = stats;
 
-let views, hud, worker, input;
+let hud, worker, renderer, input;
+let outsideMode = 'inset';
 let running = false, paused = false, connected = false;
 let lastInputSent = 0, seq = 0;
-let pending = null;
 let fpsCount = 0, fpsT0 = performance.now();
-let intervalEma = 33, lastDraw = 0, sinceScale = 0;
 const fixedScale = params.get('scale') ? Number(params.get('scale')) : null;
 
 function send(obj) { if (worker && connected) worker.postMessage({ cmd: 'send', text: JSON.stringify(obj) }); }
@@ -63,47 +61,38 @@ function onText(msg) {
   }
 }
 
-function draw() {
-  requestAnimationFrame(draw);
-  if (input && input.mode === 'gamepad' && input.pollPad()) sendInput(input.axes());
-  if (running && !paused && performance.now() - lastInputSent > 100) sendInput(input.axes()); // keep-alive
-  if (!pending) return;
-  const f = pending; pending = null;
-  const t0 = performance.now();
-  views.setPositions(f.buf, f.offset);
-  const h = f.header;
-  views.setPose(h);
-  views.render();
+// the render worker drew a frame: update the HUD and the bar from the same header
+function onDrawn(m) {
+  const h = m.header;
   hud.update(h, input.pad());
-  stats.drawMs.push(performance.now() - t0);
+  stats.drawMs.push(m.ms);
   if (stats.drawMs.length > 300) stats.drawMs.shift();
-  stats.framesDrawn += 1; stats.framesReceived = f.received; stats.lastHeader = h;
+  stats.framesDrawn += 1; stats.framesReceived = m.received; stats.lastHeader = h; stats.scale = m.scale;
   $('clock').textContent = `${h.t.toFixed(1)} s`;
   $('progress-text').textContent = `${h.checkpoint} / ${h.n_checkpoints}`;
   $('progress-fill').style.width = `${(100 * h.checkpoint) / Math.max(1, h.n_checkpoints)}%`;
   $('rt').textContent = h.rt !== undefined && h.rt < 0.95 ? `slower than real time (${h.rt.toFixed(2)}×)` : '';
   fpsCount += 1;
   const now = performance.now();
-  if (lastDraw) intervalEma = 0.9 * intervalEma + 0.1 * (now - lastDraw);
-  lastDraw = now;
-  if (fixedScale === null && now - sinceScale > 500) { // below 20 drawn frames/s: fewer pixels; above 28: more
-    if (intervalEma > 50 && views.scale > 0.3) { views.setScale(views.scale * 0.75); sinceScale = now; intervalEma = 40; }
-    else if (intervalEma < 36 && views.scale < 1) { views.setScale(views.scale / 0.8); sinceScale = now; }
-  }
-  stats.scale = views.scale;
   if (now - fpsT0 > 1000) { stats.fps = (1000 * fpsCount) / (now - fpsT0); fpsCount = 0; fpsT0 = now; }
-  worker.postMessage({ cmd: 'want' });
+}
+
+// input that is not event-driven: the gamepad (polled) and the keep-alive the server's dead-man timer expects
+function poll() {
+  requestAnimationFrame(poll);
+  if (input && input.mode === 'gamepad' && input.pollPad()) sendInput(input.axes());
+  if (running && !paused && performance.now() - lastInputSent > 100) sendInput(input.axes());
 }
 
 function startTrial() {
   hud.startAudio();
   const name = $('trainee').value.trim() || 'trainee';
   input.mode = $('input').value;
-  views.optics = Number($('optics').value);
+  renderer.postMessage({ cmd: 'optics', optics: Number($('optics').value) });
   hud.toggles = { arrow: $('show-arrow').checked, message: $('show-message').checked, score: $('show-score').checked,
     sound: $('sound').checked };
   send({ type: 'start', trainee: name, cues: $('cues').value, input: input.mode, view: research ? 'research' : 'trainee',
-    optics_deg: views.optics });
+    optics_deg: Number($('optics').value) });
   setStatus('starting…');
 }
 
@@ -117,8 +106,8 @@ function togglePause() {
 
 function cycleOutside() {
   const order = ['inset', 'large', 'hidden'];
-  views.outsideMode = order[(order.indexOf(views.outsideMode) + 1) % order.length];
-  views.render();
+  outsideMode = order[(order.indexOf(outsideMode) + 1) % order.length];
+  renderer.postMessage({ cmd: 'outside', mode: outsideMode });
 }
 
 async function main() {
@@ -126,13 +115,22 @@ async function main() {
   const res = await fetch(`/api/scene?token=${encodeURIComponent(token)}`);
   if (!res.ok) { setStatus(`cannot load the scene (${res.status}): open the URL the trainer printed`); stats.state = 'refused'; return; }
   const scene = await res.json();
-  views = new Views($('view'), scene);
-  if (fixedScale !== null && Number.isFinite(fixedScale)) views.setScale(fixedScale);
+  const canvas = $('view');
+  const offscreen = canvas.transferControlToOffscreen();
+  renderer = new Worker('/static/render.js', { type: 'module' });
+  worker = new Worker('/static/worker.js', { type: 'module' });
+  const channel = new MessageChannel(); // frames go from the websocket worker to the render worker directly
+  worker.postMessage({ cmd: 'port', port: channel.port1 }, [channel.port1]);
+  renderer.postMessage({ cmd: 'init', canvas: offscreen, scene, width: canvas.clientWidth || 1280,
+    height: canvas.clientHeight || 720, port: channel.port2,
+    scale: fixedScale !== null && Number.isFinite(fixedScale) ? fixedScale : null }, [offscreen, channel.port2]);
+  renderer.onmessage = (e) => { if (e.data.kind === 'drawn') onDrawn(e.data); };
   hud = new Hud(scene);
   hud.research = research;
   document.body.classList.toggle('research', research);
   input = new Input((axes, t) => sendInput(axes, t));
-  window.addEventListener('resize', () => { views.resize(); views.render(); });
+  window.addEventListener('resize', () => renderer.postMessage({ cmd: 'resize', width: canvas.clientWidth,
+    height: canvas.clientHeight }));
   window.addEventListener('keydown', (e) => {
     if (e.target.tagName === 'INPUT' || e.target.tagName === 'SELECT') { if (e.code === 'Enter') startTrial(); return; }
     if (e.code === 'KeyP') togglePause();
@@ -146,8 +144,6 @@ async function main() {
   $('btn-pause').onclick = togglePause;
   $('btn-outside').onclick = cycleOutside;
   drawCurve([]);
-  views.render();
-  worker = new Worker('/static/worker.js', { type: 'module' });
   worker.onmessage = (e) => {
     const m = e.data;
     if (m.kind === 'open') { connected = true; }
@@ -155,11 +151,10 @@ async function main() {
       connected = false; running = false; stats.state = 'closed';
       setStatus(`disconnected (${m.code}${m.reason ? `: ${m.reason}` : ''}): reload the page to reconnect`);
     } else if (m.kind === 'text') onText(JSON.parse(m.text));
-    else if (m.kind === 'frame') pending = m;
   };
   const proto = location.protocol === 'https:' ? 'wss' : 'ws';
   worker.postMessage({ cmd: 'connect', url: `${proto}://${location.host}/ws?token=${encodeURIComponent(token)}` });
-  requestAnimationFrame(draw);
+  requestAnimationFrame(poll);
 }
 
 main();

@@ -46,8 +46,10 @@ function mucosaColours(rest, inner, tris) {
 }
 
 export class Views {
-  constructor(canvas, scene) {
+  // canvas: an OffscreenCanvas (the render worker) or a page canvas; width/height in CSS pixels
+  constructor(canvas, scene, width, height) {
     this.canvas = canvas;
+    this.w = width; this.h = height;
     this.info = scene;
     this.renderer = new THREE.WebGLRenderer({ canvas, antialias: false });
     this.scale = 1; // drawing-buffer pixels per CSS pixel (lowered by the page when it draws too slowly)
@@ -124,11 +126,10 @@ export class Views {
     this.resize();
   }
 
-  resize() {
-    const w = this.canvas.clientWidth || 1280, h = this.canvas.clientHeight || 720;
+  resize(width = this.w, height = this.h) {
+    this.w = width; this.h = height;
     this.renderer.setPixelRatio(this.scale);
-    this.renderer.setSize(w, h, false);
-    this.w = w; this.h = h;
+    this.renderer.setSize(width, height, false);
   }
 
   // adaptive resolution: a software-GL or slow machine draws a smaller buffer, upscaled by the browser (an

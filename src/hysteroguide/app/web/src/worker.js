@@ -1,20 +1,22 @@
 // The trainer's websocket lives here, off the page's main thread (stack-notes.md: this halves key->frame
 // latency and lets the server stream at full rate while the page draws slowly).
 // - every binary frame is acknowledged on receipt (the server keeps at most `send_window` unacknowledged);
-// - only the newest frame is kept for the page, and it is handed over (transferred, not copied) when the page
-//   says it has drawn the previous one ("want"): a slow page skips frames instead of queueing them.
+// - only the newest frame is kept, and it is handed over (transferred, not copied) when the render worker says
+//   it has drawn the previous one ("want"): a slow renderer skips frames instead of queueing them;
+// - text messages go to the page; the page's input messages come here and go out at once.
 let ws = null;
 let latest = null;
-let pageWants = true;
+let wants = false;
 let received = 0;
+let render = null; // MessagePort to the render worker
 const decoder = new TextDecoder();
 
 function flush() {
-  if (!pageWants || latest === null) return;
+  if (!wants || latest === null || render === null) return;
   const f = latest;
   latest = null;
-  pageWants = false;
-  self.postMessage({ kind: 'frame', header: f.header, buf: f.buf, offset: f.offset, received }, [f.buf]);
+  wants = false;
+  render.postMessage({ kind: 'frame', header: f.header, buf: f.buf, offset: f.offset, received }, [f.buf]);
 }
 
 function connect(url) {
@@ -44,5 +46,8 @@ self.onmessage = (e) => {
   const m = e.data;
   if (m.cmd === 'connect') connect(m.url);
   else if (m.cmd === 'send') { if (ws && ws.readyState === 1) ws.send(m.text); }
-  else if (m.cmd === 'want') { pageWants = true; flush(); }
+  else if (m.cmd === 'port') {
+    render = m.port;
+    render.onmessage = (ev) => { if (ev.data.cmd === 'want') { wants = true; flush(); } };
+  }
 };
