@@ -238,3 +238,38 @@ def test_two_sessions_do_not_cross(client):
         fb, tb = _run_trial(b, "bob", axes=(-1, 0, 0, 0, 0))
     assert ta[0]["trainee"] == "alice" and tb[0]["trainee"] == "bob"
     assert fa[-1][0]["tip"][0] > fa[0][0]["tip"][0] and fb[-1][0]["tip"][0] < fb[0][0]["tip"][0]
+
+
+def test_a_physics_failure_ends_the_trial_with_a_message_not_the_server(client, monkeypatch):
+    from hysteroguide.envs.cervical_passage import CervicalPassageEnv
+
+    real_step = CervicalPassageEnv.step
+    calls = {"n": 0}
+
+    def failing_step(self, action):
+        calls["n"] += 1
+        if calls["n"] == 5:
+            raise FloatingPointError("the tissue blew up")
+        return real_step(self, action)
+
+    monkeypatch.setattr(CervicalPassageEnv, "step", failing_step)
+    with _ws(client) as ws:
+        ws.receive_text()
+        _, texts = _run_trial(ws, "crash")
+    assert texts[-1]["type"] == "trial_end" and texts[-1]["outcome"] == "error"
+    assert "the tissue blew up" in texts[-1]["error"]
+    assert client.get("/healthz").status_code == 200
+
+
+def test_a_client_that_goes_away_frees_its_session_and_env(client, resources):
+    with _ws(client) as ws:
+        ws.receive_text()
+        ws.send_text(json.dumps({"type": "start", "trainee": "leaver"}))
+        while ws.receive().get("bytes") is None:  # wait for the first frame
+            pass
+    pool = resources.pool
+    t0 = time.monotonic()
+    while time.monotonic() - t0 < 10 and (client.app.state.sessions or pool._made - len(pool._free)):
+        time.sleep(0.05)
+    assert not client.app.state.sessions
+    assert resources.pool._made == len(resources.pool._free)  # every env is back in the pool
