@@ -252,3 +252,39 @@ def test_instructor_evaluate_bad_input_exits_2_and_writes_nothing(small_demos, t
     res = CliRunner().invoke(app, ["instructor", "evaluate", "--out", str(full), "--experts", str(root)])
     assert res.exit_code == 2 and "already holds files" in res.output
     assert sorted(p.name for p in full.iterdir()) == ["x"]
+
+
+def test_instructor_evaluate_smoke_run_writes_results_and_report(small_params, small_demos, tmp_path):
+    import json
+
+    from typer.testing import CliRunner
+
+    from hysteroguide.agents import save_policy
+    from hysteroguide.agents.networks import TanhGaussianPolicy
+    from hysteroguide.cli import app
+    from hysteroguide.envs.settings import env_settings
+
+    root, _ = small_demos
+    env = CervicalPassageEnv(small_params)
+    import torch
+
+    torch.manual_seed(0)
+    policy = save_policy(tmp_path / "policy.pt", TanhGaussianPolicy(12, 5, (16, 16)), obs_dim=12, act_dim=5,
+                         hidden_sizes=(16, 16), log_std_bounds=(-20.0, 2.0), env_settings=env_settings(env))
+    out = tmp_path / "study"
+    res = CliRunner().invoke(app, ["instructor", "evaluate", "--out", str(out), "--novices", "1", "--workers", "1",
+                                   "--policy", str(policy), "--experts", str(root), "--trial-limit-s", "0.7",
+                                   "--json", str(tmp_path / "r.json")])
+    assert res.exit_code == 0, res.output
+    data = json.loads((out / "results.json").read_text())
+    assert set(data["arms"]) == {"none", "direction", "force", "full", "sham", "oracle", "experts"}
+    for arm, block in data["arms"].items():
+        assert {"success_rate", "median", "change_vs_none"} <= set(block)
+        assert set(block["median"]) >= {"max_force_N", "integral_force_Ns", "force_fft", "execution_time_s"}
+        if arm != "none":
+            assert {"median_pct", "ci95", "p"} <= set(block["change_vs_none"]["integral_force_Ns"])
+    assert data["n_novices"] == 1 and data["held_out"] is True and len(data["seeds"]) == 1
+    assert len(data["attempts"]) == 6 and all(r["outcome"] == "time_limit" for r in data["attempts"])
+    page = (out / "report.html").read_text()
+    assert "<img" in page and "sham" in page
+    assert json.loads((tmp_path / "r.json").read_text())["seeds"] == data["seeds"]

@@ -21,7 +21,8 @@ def evaluate_cmd(
                                                      "default study's.")] = None,
     seed: Annotated[int, typer.Option(help="Study seed (which novices).")] = 0,
     policy: Annotated[Path | None, typer.Option(help="The agent's policy file; default: the cached fast preset "
-                                                     "(trained once if missing).")] = None,
+                                                     "(trained once if missing); 'centreline': the scripted "
+                                                     "centreline follower as the agent (no training).")] = None,
     experts: Annotated[Path | None, typer.Option(help="Expert dataset ('demos generate --out'); default: the "
                                                       "cached default cohort.")] = None,
     json_path: Annotated[Path | None, typer.Option("--json", help="Also write results.json here.")] = None,
@@ -33,7 +34,7 @@ def evaluate_cmd(
 ) -> None:
     """Paired arms none / direction / force / full / sham / oracle on the same novices, the experts as reference:
     DIR/results.json and DIR/report.html."""
-    from ..evaluation.instructor_study import DEFAULT_NOVICES, StudyConfig, StudyError
+    from ..evaluation.instructor_study import DEFAULT_NOVICES, SCRIPTED_AGENT, StudyConfig, StudyError
 
     n = DEFAULT_NOVICES if novices is None else novices
     if not 1 <= n <= MAX_NOVICES:
@@ -71,7 +72,8 @@ def evaluate_cmd(
     params = cohort.anatomy.params
     if policy is None:
         policy = _default_policy(params)
-    _check_policy(policy, params)
+    if str(policy) != SCRIPTED_AGENT:
+        _check_policy(policy, params)
 
     from .._io import write_json
     from ..evaluation.instructor_study import run_study
@@ -84,11 +86,13 @@ def evaluate_cmd(
             bar.update(task, completed=done, description=f"{row['style']} #{row['index']} {row['arm']}: "
                                                          f"{row['outcome']}")
 
-        results = run_study(config, policy_path=policy, demos_root=experts, anatomy=params, progress=on_attempt)
+        results = run_study(config, policy_path=str(policy), demos_root=experts, anatomy=params, progress=on_attempt)
     out.mkdir(parents=True, exist_ok=True)
     write_json(out / "results.json", results)
     t = results["timings"]["total_s"]
+    changed = {k: v for k, v in params.to_dict().items() if AnatomyParams().to_dict().get(k) != v}
     write_study_report(results, out, {"novices": n, "seed": seed, "held out": not tune,
+                                      "anatomy": "default" + (f", except {changed}" if changed else ""),
                                       "trial limit": f"{config.trial_limit_s:g} s", "policy": str(policy),
                                       "experts": str(experts), "workers": results["timings"]["workers"],
                                       "wall time": f"{t / 60:.1f} min"})

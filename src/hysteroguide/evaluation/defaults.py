@@ -8,7 +8,11 @@ an interrupted training leaves nothing half-made behind (the web trainer and ``h
 evaluate`` only ever see a finished run). The key hashes the anatomy, the seed, the package version, the
 cohort's cache folder and the resolved training configuration, so a change to any of them trains anew.
 
-On this 2-core machine a fresh cache costs the cohort (~10 min) plus the training (~20 min, README "The agent").
+On this 2-core machine a fresh cache costs the cohort (~10 min) plus the training (~20 min, README "The agent")
+when the machine is otherwise idle; shared with other work it takes several times longer.
+
+``default_likeness(cohort)`` is the expert-likeness classifier of a cohort against the simulated novices'
+uncued trials, fitted once and cached where ``assess`` finds it.
 """
 
 from __future__ import annotations

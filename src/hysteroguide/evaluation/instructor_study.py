@@ -45,6 +45,7 @@ TUNE_INDEX_START = 0
 HELD_OUT_INDEX_START = 1_000_000
 BOOTSTRAP_RESAMPLES = 2000
 STOP_FORCE_N = 3.0  # §4.7 "time above 3 N −50 %": the amber/red boundary (InstructorConfig.amber_max_n) [E]
+SCRIPTED_AGENT = "centreline"  # --policy centreline: the scripted pure-pursuit policy as the direction source
 JOB_ARMS = (("none", "sham"), ("direction",), ("force",), ("full",), ("oracle",))  # one job each, per novice
 
 # §4.7 goals [E]: full vs none
@@ -111,8 +112,13 @@ def _init_worker(params: AnatomyParams, policy_path: str, demos_root: str, trial
 
     torch.set_num_threads(1)
     env = CervicalPassageEnv(params, config=dataclasses.replace(novice_config(), max_episode_time_s=trial_limit_s))
-    agent = load_policy(policy_path)
-    agent.check_env(env)
+    if policy_path == SCRIPTED_AGENT:
+        from ..envs.scripted import CentrelinePolicy
+
+        agent = CentrelinePolicy(env.anatomy)
+    else:
+        agent = load_policy(policy_path)
+        agent.check_env(env)
     cohort = ExpertCohort.from_demos(demos_root)
     _worker = _Worker(env, Instructor(agent, cohort), agent, params)
 

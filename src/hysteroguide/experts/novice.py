@@ -57,12 +57,13 @@ DWELL_FACTOR = 2.0  # not in §3: novices dwell longer between submovements [E, 
 CORRECTIVE_FACTOR, CORRECTIVE_CAP = 2.0, 0.8  # §3 [E]
 HESITATION_P_FACTOR, HESITATION_P_ADD, HESITATION_P_CAP = 2.0, 0.15, 0.6  # §3: ×2; +0.15 calibrated [E]
 HESITATION_S_FACTOR = 2.0  # §3: ×1.5 [E, calibrated]
-AIM_SKILL_DROP = 0.3  # §3 [E]
+AIM_SKILL_DROP = 0.5  # §3: −0.3; with −0.3 the mean force was 1.1× the experts' (target 2.3×) [E, calibrated]
 COMFORT_FORCE_FACTOR = 1.8  # §3 [E], from Horeman 2010's peak-force ratio 1.8× [S]
 TREMOR_FACTOR = 1.3  # §3 [E]
 OS_PAUSE_FREEZE_FACTOR = 2.0  # §3: 0 ("pushes through") or doubled ("freezes") [E]
-WANDER_RMS_MM = 0.6  # not in §3: a slow aim error of the tip (0.2-1 Hz) — novices lose the lumen's centre
-# ("lost view of lumen" 4× in GI Mentor, §3 [S]); 0.6 mm RMS is a quarter of the lumen radius [E, calibrated]
+WANDER_RMS_MM = 1.2  # not in §3: a slow aim error of the tip (0.2-1 Hz) — novices lose the lumen's centre
+# ("lost view of lumen" 4× in GI Mentor, §3 [S]); 1.2 mm RMS, half the lumen radius: with 0.6 mm the mean force
+# was 1.1× the experts' (target 2.3×) [E, calibrated]
 WANDER_BAND_HZ = (0.2, 1.0)  # [E]
 
 
@@ -344,12 +345,14 @@ def _main(argv: list[str] | None = None) -> None:  # pragma: no cover - a measur
     ap.add_argument("--trials", type=int, default=2, help="trials per tuned novice style")
     ap.add_argument("--out", default="novice-calibration.json", help="JSON file with every trial and the ratios")
     ap.add_argument("--styles", default="", help="comma-separated tuned styles to run (default: all four)")
+    ap.add_argument("--anatomy", default=None, help="anatomy TOML file (default: the default anatomy)")
+    ap.add_argument("--experts", default=None, help="expert dataset to compare with (default: the cached cohort)")
     args = ap.parse_args(argv)
-    params = AnatomyParams()
+    params = AnatomyParams.from_toml(args.anatomy) if args.anatomy else AnatomyParams()
     only = tuple(x for x in args.styles.split(",") if x) or None
     rows = [trial_row(t) for t in cached_novice_trials(
         params, args.trials, styles=only, progress=lambda t: print(json.dumps(trial_row(t)), flush=True))]
-    root = default_demos_root(params)
+    root = Path(args.experts) if args.experts else default_demos_root(params)
     write_json(args.out, {"novices": rows})
     if not dataset_dir(root).is_dir():
         print(f"the default expert cohort is not cached ({root}); novice trials written to {args.out}")
