@@ -1,19 +1,22 @@
 """Simulated novices for studying the instructor: the experts' motion model with novice traits.
 
 The novices are synthetic, like the experts (:mod:`.cohort`): no trainee recorded these. Each novice style is a
-frozen :class:`~.motion.ExpertStyle` built from one expert of the cohort (or the cohort's mean hand) by the
-mapping of ``shared/reference/instructor-evidence.md`` §3 ("How to express this as ExpertStyle traits", [E]):
+frozen :class:`NoviceStyle` (an :class:`~.motion.ExpertStyle` plus a slow aim wander) built from one expert of
+the cohort (or the cohort's mean hand) by the mapping of ``shared/reference/instructor-evidence.md`` §3 ("How to
+express this as ExpertStyle traits", [E]), calibrated in two rounds (below):
 
-| trait | novice = expert × | source |
+| trait | novice = expert × | §3's factor [E] and the sources behind it |
 |---|---|---|
-| ``speed_mm_s`` | 0.7 | §3 [E] (novices slower: GI Mentor 1.4-2.5× time, arthroscopy 1.6× [S]) |
-| ``corrective_probability`` | 2 (cap 0.8) | §3 [E] (novices less smooth, endovascular [S]) |
-| ``hesitation_probability`` | 2 | §3 [E] (hesitation, the main source of novice time) |
-| ``hesitation_s`` | 1.5 | §3 [E] |
-| ``aim_skill`` | −0.3 | §3 [E] |
-| ``comfort_force_n`` | 1.8 (backs off later) | §3 [E] from Horeman 2010 peak force 1.8× [S] |
-| ``tremor_rms_um`` | 1.3 | §3 [E] |
-| ``os_pause_s`` | 0 ("pushes through") or ×2 ("freezes") | §3 [E] |
+| ``speed_mm_s`` | 0.5 | 0.7 (novices slower: GI Mentor 1.4-2.5× time, arthroscopy 1.6× [S]) |
+| ``dwell_s`` | 2 | — (longer dwell between submovements) |
+| ``corrective_probability`` | 2 (cap 0.8) | 2 (novices less smooth, endovascular [S]) |
+| ``hesitation_probability`` | 2, + 0.15 (cap 0.6) | 2 (hesitation, the main source of novice time) |
+| ``hesitation_s`` | 2 | 1.5 |
+| ``aim_skill`` | −0.5 | −0.3 |
+| ``comfort_force_n`` | 1.8 (backs off later) | 1.8, from Horeman 2010's peak force 1.8× [S] |
+| ``tremor_rms_um`` | 1.3 | 1.3 |
+| ``os_pause_s`` | 0 ("pushes through") or ×2 ("freezes") | the same |
+| ``wander_rms_mm`` | 1.2 mm RMS at 0.2-1 Hz | — (novices lose the lumen's centre: lost view 4×, GI Mentor [S]) |
 
 ``NOVICE_STYLES`` are the four styles the instructor may be tuned on; ``HELD_OUT_STYLE`` is a fifth, built by the
 same mapping from the cohort's mean expert, that is never run while anything is tuned (the study reports it in
@@ -22,14 +25,31 @@ it was committed before the instructor's study was tuned, and calibration change
 
 Novice trials run with a 300 s limit (§3: "use 300 s"; the experts' is 120 s, the agent's 20 s).
 
-**Calibration, measured** (``python -m hysteroguide.experts.novice --trials 3``: 3 trials per tuned style on the
-default anatomy, against the cached default expert cohort, cohort medians; the held-out style excluded):
-see ``NOVICE_RATIOS_MEASURED`` — the targets are t_e 1.4-2.5× (GI Mentor [S], §3 target 2×), F_max 1.8×
-(Horeman [S]) and mean force 2.3× (Horeman [S]; §3 target 2×), each ±25 % as in the fidelity row of §3.
+**Calibration, measured.** The §3 mapping alone gave novices as quick as the experts (a 'pusher' trial: t_e 17 s
+against the cohort's 22.9 s median, mean force 1.0×). Two rounds changed it (the constants below say which
+factor and why): speed ×0.5, dwell ×2, hesitation ×2 + 0.15 and its length ×2, aim −0.5, and a slow 1.2 mm RMS
+aim wander. Round 2 was then frozen and committed (before the instructor study was run), and measured with
+``python -m hysteroguide.experts.novice --trials 1 --styles S --anatomy A --experts DEMOS`` (one trial per tuned
+style, tuning seeds) on the **small-mesh anatomy** (500 tetrahedra; the default anatomy's cohort could not be
+generated in the session's time on the shared machine) against a 5 × 2 expert cohort on that anatomy
+(``hysteroguide demos generate --experts 5 --trials 2``). Novice-cohort median / expert-cohort median:
+
+| metric | target (§3) | measured | |
+|---|---|---|---|
+| t_e | 1.4-2.5× (GI Mentor [S]; §3 2×, range 1.4-3×) | **3.28×** (83.6 s vs 25.5 s) | above the band |
+| F_max | 1.8× ± 25 % (Horeman [S]) | **1.91×** (3.48 N vs 1.82 N) | met |
+| mean force | 2.3× ± 25 % (Horeman [S]) | **1.56×** (1.05 N vs 0.67 N) | below the band |
+| F_i | ~4× (§3 [D]) | 5.46× (95.0 vs 17.4 N·s) | — |
+
+Per style (t_e, F_max, mean force): eager 28.7 s, 3.39 N, 0.83 N; pusher 68.7 s, 3.35 N, 1.12 N; shaky 98.5 s,
+3.56 N, 1.15 N; freezer 154.6 s, 3.64 N, 0.98 N. Four trials: a rough calibration. The mean force is the hardest
+to raise in this simulator: the tissue pushes back mostly where the canal bends, and a novice who presses harder
+also backs off more often (which is where the extra time comes from). ``NOVICE_RATIOS_MEASURED`` holds these
+figures; the instructor study's no-cue arm measures them again on its held-out novices.
 
 :class:`NovicePolicy` adds to the expert hand the few handles a cue-following model needs (lower the push
 set-point, end a wait, halt and withdraw, slow down, pause, scale the aim noise); a novice that is never cued
-behaves exactly as :class:`~.motion.ExpertPolicy` with its style.
+is :class:`~.motion.ExpertPolicy` with its style plus the wander (drawn after the expert model's own draws).
 """
 
 from __future__ import annotations
@@ -123,8 +143,9 @@ HELD_OUT_STYLE: NoviceStyle = novice_from_expert(
     "instructor or the cue-following model is tuned.")
 ALL_NOVICE_STYLES: tuple[NoviceStyle, ...] = (*NOVICE_STYLES, HELD_OUT_STYLE)
 
-# measured by `python -m hysteroguide.experts.novice` (see the module docstring); None until measured
-NOVICE_RATIOS_MEASURED: dict[str, float] | None = None
+# measured by `python -m hysteroguide.experts.novice` on the small-mesh anatomy (see the module docstring)
+NOVICE_RATIOS_MEASURED: dict[str, float] | None = {"execution_time_s": 3.281, "max_force_N": 1.913,
+                                                   "mean_force_N": 1.563, "integral_force_Ns": 5.459}
 
 
 def novice_by_name(name: str) -> NoviceStyle:
