@@ -145,3 +145,25 @@ def test_the_env_with_viscoelastic_tissue_passes_check_env(small_params):
     check_env(env, skip_render_check=True)
     with pytest.raises(ValueError, match="EnvConfig.tissue='jelly'"):
         EnvConfig(tissue="jelly")
+
+
+def test_support_springs_relax_with_the_series(block):
+    """The corpus's zero-length support springs relax like the elements (relax_supports): a block of no stiffness
+    on springs, translated by 1 mm in one step and held, pulls back with k u E(t)/E(1 s)."""
+    import dataclasses
+
+    from hysteroguide.physics.fem import CorotationalFEM
+
+    k = 50.0  # N/m per node
+    sprung = dataclasses.replace(block, young_modulus_pa=np.zeros(len(block.tets)),
+                                 support_stiffness_n_m=np.full(len(block.nodes), k))
+    series = PRONY_SETS["central"]
+    fem = CorotationalFEM(sprung, DT, tissue=TissueModel("viscoelastic", series))
+    moved = sprung.nodes + np.array([1e-3, 0.0, 0.0])
+    n = int(5.0 / DT)
+    f = np.array([fem.material_level(moved)[:, 0].sum() for _ in range(n)])
+    closed = -k * 1e-3 * len(sprung.nodes) * series.instantaneous_over_anchor() * series.ramp_response(
+        DT * np.arange(1, n + 1), DT)
+    assert np.allclose(f, closed, rtol=1e-9)
+    elastic = CorotationalFEM(sprung, DT, tissue=TissueModel("viscoelastic", series, relax_supports=False))
+    assert elastic.material_level(moved)[:, 0].sum() == pytest.approx(-k * 1e-3 * len(sprung.nodes))

@@ -80,6 +80,9 @@ class CorotationalFEM:
         self.mass = np.zeros(n)
         np.add.at(self.mass, self.tets.ravel(), np.repeat(p.density_kg_m3 * self.volumes / 4, 4))
         self.support = np.asarray(anatomy.support_stiffness_n_m, dtype=np.float64)
+        self._visco_supports = visco and self.tissue.relax_supports
+        if self._visco_supports:  # calibrated as E(1 s) stiffnesses, like the moduli: instantaneous = E0 scale
+            self.support = self.support * series.instantaneous_over_anchor()
         self.K0 = assemble_stiffness(self.K_e, self.tets, n)
         beta = self.tissue.rayleigh_stiffness_s if visco else p.rayleigh_stiffness_s
         self.beta = beta
@@ -87,7 +90,7 @@ class CorotationalFEM:
         self._decay = series.decay(dt) if visco else np.zeros(0)
         self._gain = series.history_gain(dt) if visco else np.zeros(0)
         mass3 = np.repeat(self.mass, 3)
-        Ks = sp.diags(np.repeat(self.support, 3))
+        Ks = sp.diags(np.repeat(self.support * (self.step_stiffness if self._visco_supports else 1.0), 3))
         A = sp.diags((1 + rayleigh_mass * dt) * mass3) + (beta * dt + dt * dt) * (self.step_stiffness * self.K0 + Ks)
         self.free_nodes = ~np.asarray(anatomy.anchored, dtype=bool)
         self.free_dofs = np.flatnonzero(np.repeat(self.free_nodes, 3))
@@ -107,6 +110,8 @@ class CorotationalFEM:
         self._f = np.zeros_like(self.rest)
         self.history = np.zeros((len(self.tets), len(self._decay), 12))  # per element and branch (unrotated)
         self._u_prev = np.zeros((len(self.tets), 12))
+        self._support_history = np.zeros((len(self.rest), len(self._decay), 3))
+        self._support_prev = np.zeros_like(self.rest)
         self._new_level = True  # the history takes the next time level's strain at the next force pass
 
     def elastic_forces(self, x: np.ndarray | None = None, *, converge: bool = False) -> np.ndarray:
@@ -124,9 +129,22 @@ class CorotationalFEM:
             kern.viscoelastic_forces(x, self.rest, self.tets, self.K_e, self.Dm_inv, self.quats, self._f, iters,
                                      self.history, self._u_prev, self._decay, self._gain,
                                      self.tissue.series.g_inf, update, stepping)
-        else:
-            kern.corotational_forces(x, self.rest, self.tets, self.K_e, self.Dm_inv, self.quats, self._f, iters)
+            return self._f + self._support_force(x, update, stepping)
+        kern.corotational_forces(x, self.rest, self.tets, self.K_e, self.Dm_inv, self.quats, self._f, iters)
         return self._f - self.support[:, None] * (x - self.rest)
+
+    def _support_force(self, x: np.ndarray, update: bool, predict: bool) -> np.ndarray:
+        """The support springs' force; relaxing (the same recursion as the elements) with ``relax_supports``."""
+        u = x - self.rest
+        if not self._visco_supports:
+            return -self.support[:, None] * u
+        if update:
+            self._support_history *= self._decay[None, :, None]
+            self._support_history += self._gain[None, :, None] * (u - self._support_prev)[:, None, :]
+            self._support_prev = u.copy()
+        w = self._decay if predict else np.ones_like(self._decay)
+        eff = self.tissue.series.g_inf * u + np.einsum("b,nbk->nk", w, self._support_history)
+        return -self.support[:, None] * eff
 
     def material_level(self, x: np.ndarray, *, max_iter: int = 60) -> np.ndarray:
         """Virtual material test: the tissue is at ``x`` at the next time level (dt after the last one); the
@@ -137,7 +155,7 @@ class CorotationalFEM:
         kern.viscoelastic_forces(self.x, self.rest, self.tets, self.K_e, self.Dm_inv, self.quats, self._f, max_iter,
                                  self.history, self._u_prev, self._decay, self._gain, self.tissue.series.g_inf,
                                  True, False)
-        return self._f - self.support[:, None] * (self.x - self.rest)
+        return self._f + self._support_force(self.x, True, False)
 
     # --- solves ----------------------------------------------------------------------------------------
     def solve(self, rhs: np.ndarray) -> np.ndarray:
