@@ -1,6 +1,7 @@
 """Force against insertion speed, elastic vs viscoelastic tissue, and the relaxation after a stop at the os.
 
     python benchmarks/tissue_rate.py [--json FILE] [--plot FILE] [--speeds 1,2,5,10,20,30] [--set central]
+    python benchmarks/tissue_rate.py --dt-check [--json FILE]     # dt 1/150 vs 1/600, added to FILE
 
 The scripted passage (tip along the centreline, shaft pivoting at the external os) on the default anatomy at each
 speed, for the viscoelastic model (:mod:`hysteroguide.physics.tissue`, Prony set ``--set``) and the elastic
@@ -72,6 +73,16 @@ def hold(anatomy, tissue: TissueModel, speed_mm_s: float) -> dict:
     return out
 
 
+def dt_check(anatomy, tissue: TissueModel, speed_mm_s: float = 4.0) -> dict:
+    """Timestep convergence (reference §5.5): the scripted passage at dt = 1/150 and 1/600 s, peak |F|."""
+    out = {"model": tissue.kind, "speed_mm_s": speed_mm_s}
+    for label, dt in (("dt_150", 1 / 150), ("dt_600", 1 / 600)):
+        rec = run_insertion(FemTissueSim(anatomy, dt=dt, tissue=tissue), speed_m_s=speed_mm_s * 1e-3)
+        out[f"peak_force_N_{label}"] = float(np.linalg.norm(rec.force_n, axis=1).max())
+    out["relative_difference"] = abs(out["peak_force_N_dt_150"] / out["peak_force_N_dt_600"] - 1.0)
+    return out
+
+
 def plot(rows: list[dict], holds: list[dict], path: Path) -> None:
     import matplotlib
 
@@ -110,12 +121,25 @@ def main() -> None:
     ap.add_argument("--plot", type=Path, default=None)
     ap.add_argument("--speeds", default="1,2,5,10,20,30")
     ap.add_argument("--set", dest="series", default="central", choices=sorted(PRONY_SETS))
+    ap.add_argument("--dt-check", action="store_true", help="only the timestep convergence check (dt 1/150 vs "
+                                                             "1/600, peak |F|), printed and added to --json")
     args = ap.parse_args()
     from rich.console import Console
     from rich.progress import track
     from rich.table import Table
 
     anatomy = build_anatomy(AnatomyParams())
+    if args.dt_check:
+        res = dt_check(anatomy, TissueModel.named("viscoelastic", args.series))
+        pct = 100 * res["relative_difference"]
+        Console().print(f"viscoelastic ({args.series}), 4 mm/s: peak |F| {res['peak_force_N_dt_150']:.4f} N at "
+                        f"dt 1/150, {res['peak_force_N_dt_600']:.4f} N at 1/600: {pct:.2f} % apart (goal 3 %)")
+        if args.json:
+            import json
+
+            data = json.loads(args.json.read_text()) if args.json.exists() else {}
+            write_json(args.json, {**data, "dt_check": res})
+        return
     speeds = [float(s) for s in args.speeds.split(",")]
     models = (TissueModel.named("viscoelastic", args.series), TissueModel("elastic"))
     t0 = time.perf_counter()
