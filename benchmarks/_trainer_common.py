@@ -12,15 +12,16 @@ from hysteroguide.anatomy import AnatomyParams, build_anatomy
 SMALL = AnatomyParams(target_tetrahedra=500, target_collision_triangles=1500, target_visual_faces=4000)
 
 
-def small_demos(root: Path) -> Path:
-    """Two scripted (CentrelinePolicy) passages on the small anatomy, as a demo dataset (a stand-in cohort)."""
+def small_demos(root: Path, params: AnatomyParams = SMALL) -> Path:
+    """Two scripted (CentrelinePolicy) passages on ``params`` (default: the small anatomy), as a demo dataset (a
+    stand-in cohort)."""
     from hysteroguide.datasets import DemoDataset
     from hysteroguide.envs.cervical_passage import CervicalPassageEnv
     from hysteroguide.envs.rollout import run_episode
     from hysteroguide.envs.scripted import CentrelinePolicy
 
     if not root.exists():
-        env = CervicalPassageEnv(SMALL)
+        env = CervicalPassageEnv(params)
         rec = DemoDataset.create(root, env, algorithm_name="CentrelinePolicy").recorder(env)
         for seed in (1, 2):
             run_episode(rec, CentrelinePolicy(env.anatomy), seed)
@@ -28,25 +29,26 @@ def small_demos(root: Path) -> Path:
 
 
 def resources(config, *, small: bool, work: Path):
-    """``small``: the small anatomy, the scripted agent and cohort; else the default anatomy with the cached
-    default agent and cohort (``hysteroguide trainer`` makes them once)."""
+    """(resources, what they are). ``small``: the small anatomy with a scripted agent and a scripted stand-in
+    cohort. Else the default anatomy with the cached default agent and cohort (``hysteroguide trainer`` makes
+    them once), or, while those are not cached, the same scripted stand-ins on the default anatomy (the server's
+    and the page's costs do not depend on the agent)."""
     from hysteroguide.app import Resources
     from hysteroguide.envs.scripted import CentrelinePolicy
     from hysteroguide.instructor import ExpertCohort
 
-    if small:
-        anatomy = build_anatomy(SMALL)
-        cohort = ExpertCohort.from_demos(small_demos(work / "small-demos"))
-        return Resources(anatomy=anatomy, policy=CentrelinePolicy(anatomy), cohort=cohort, config=config)
-    from hysteroguide.app.serve import build_resources
-    from hysteroguide.evaluation.defaults import default_policy_path
-    from hysteroguide.experts.generate import default_demos_root
+    params = SMALL if small else AnatomyParams()
+    if not small:
+        from hysteroguide.app.serve import build_resources
+        from hysteroguide.evaluation.defaults import default_policy_path
+        from hysteroguide.experts.generate import default_demos_root
 
-    params = AnatomyParams()
-    if not default_policy_path(params).is_file() or not default_demos_root(params).exists():
-        raise SystemExit("the default agent or cohort is not cached yet: run 'hysteroguide trainer' once, or pass "
-                         "--small")
-    return build_resources(params, config)
+        if default_policy_path(params).is_file() and default_demos_root(params).exists():
+            return build_resources(params, config), "default anatomy, cached agent and cohort"
+    anatomy = build_anatomy(params)
+    cohort = ExpertCohort.from_demos(small_demos(work / "stand-in-demos", params))
+    what = f"{'small' if small else 'default'} anatomy, scripted agent and stand-in cohort"
+    return Resources(anatomy=anatomy, policy=CentrelinePolicy(anatomy), cohort=cohort, config=config), what
 
 
 def serve_in_thread(res):

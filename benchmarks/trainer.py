@@ -14,8 +14,9 @@ sequence (advance, steer, pause) runs for ``--seconds`` of wall time, at 1280x72
 - **page**: frames drawn per second and the page's cost per drawn frame (vertex upload + both views' render
   calls + HUD, in JS; with SwiftShader most of the GL work happens inside the render call, so on a GPU the cost
   is that minus the rasterisation).
-The default is the default anatomy (29 k visual faces) with the cached agent and cohort; ``--small`` uses the
-small test anatomy and a scripted agent. Run it alone: the machine's other load changes every figure.
+The default is the default anatomy (29 k visual faces) with the cached agent and cohort (or, until they are cached,
+a scripted agent and stand-in cohort: the costs measured here do not depend on them); ``--small`` uses the small
+test anatomy. Run it alone: the machine's other load changes every figure.
 """
 
 from __future__ import annotations
@@ -103,7 +104,7 @@ def main() -> None:
         raise SystemExit("Debian's chromium is needed: apt-get install chromium")
     work = Path(tempfile.mkdtemp(prefix="hg-trainer-bench-"))
     config = TrainerConfig(data_dir=work / "data", port=0, max_active_trials=1)
-    res = resources(config, small=args.small, work=work)
+    res, what = resources(config, small=args.small, work=work)
     res = type(res)(**{**res.__dict__, "pool": None,
                        "env_config": res.env_config.__class__(max_episode_time_s=max(120.0, 2 * args.seconds))})
     app, url, stop = serve_in_thread(res)
@@ -117,8 +118,8 @@ def main() -> None:
     finally:
         stop()
         shutil.rmtree(work, ignore_errors=True)
-    table = Table(title=f"web trainer ({'small' if args.small else 'default'} anatomy, "
-                        f"{res.anatomy.n_visual_faces} visual faces), {platform.machine()}, {os.cpu_count()} cores")
+    table = Table(title=f"web trainer ({what}, {res.anatomy.n_visual_faces} visual faces), {platform.machine()}, "
+                        f"{os.cpu_count()} cores")
     for col in ("viewport", "key->server p50/p95 ms", "made/s", "sent/s", "dropped", "real time", "overruns",
                 "page frames/s", "page ms/frame p50/p95"):
         table.add_column(col)
@@ -130,8 +131,8 @@ def main() -> None:
                       f"{r['page_ms_per_frame']['p50']:.1f} / {r['page_ms_per_frame']['p95']:.1f}")
     Console().print(table)
     if args.json:
-        write_json(args.json, {"machine": platform.platform(), "cores": os.cpu_count(), "anatomy":
-                               "small" if args.small else "default", "visual_faces": res.anatomy.n_visual_faces,
+        write_json(args.json, {"machine": platform.platform(), "cores": os.cpu_count(), "resources": what,
+                               "visual_faces": res.anatomy.n_visual_faces,
                                "seconds": args.seconds, "rows": rows})
 
 
