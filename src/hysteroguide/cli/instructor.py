@@ -79,6 +79,7 @@ def evaluate_cmd(
     from ..evaluation.instructor_study import run_study
     from ..report.instructor_study import write_study_report
 
+    out.mkdir(parents=True, exist_ok=True)
     with progress_bar() as bar:
         task = bar.add_task("novice attempts", total=n * len(config.arms))
 
@@ -86,8 +87,8 @@ def evaluate_cmd(
             bar.update(task, completed=done, description=f"{row['style']} #{row['index']} {row['arm']}: "
                                                          f"{row['outcome']}")
 
-        results = run_study(config, policy_path=str(policy), demos_root=experts, anatomy=params, progress=on_attempt)
-    out.mkdir(parents=True, exist_ok=True)
+        results = run_study(config, policy_path=str(policy), demos_root=experts, anatomy=params, progress=on_attempt,
+                            attempts_log=out / "attempts.jsonl")
     write_json(out / "results.json", results)
     t = results["timings"]["total_s"]
     changed = {k: v for k, v in params.to_dict().items() if AnatomyParams().to_dict().get(k) != v}
@@ -165,8 +166,8 @@ def likeness_cmd(
     from ..anatomy import AnatomyError, AnatomyParams
     from ..instructor import CohortError, ExpertCohort
 
-    if not 2 <= trials <= 50:
-        fail(f"--trials {trials} must be in [2, 50]")
+    if not 1 <= trials <= 50:
+        fail(f"--trials {trials} must be in [1, 50]")
     if experts is None:
         from ..experts.generate import default_demos_root
 

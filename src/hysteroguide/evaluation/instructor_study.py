@@ -305,11 +305,26 @@ def goals(arms: dict[str, Any]) -> dict[str, Any]:
     return out
 
 
+def _log_rows(path: str | Path | None, rows: list[dict[str, Any]]) -> None:
+    if path is None:
+        return
+    import json
+
+    from .._io import json_default
+
+    with open(path, "a") as fh:  # appended, one line per attempt (a log, not a result: results.json is atomic)
+        for r in rows:
+            fh.write(json.dumps(r, default=json_default) + "\n")
+
+
 # --- the study -------------------------------------------------------------------------------------------------------
 def run_study(config: StudyConfig, *, policy_path: str | Path, demos_root: str | Path,
               anatomy: AnatomyParams | None = None,
-              progress: Callable[[int, int, dict[str, Any]], None] | None = None) -> dict[str, Any]:
-    """Run every (novice, arm) attempt and return the contents of results.json (with ``attempts``: every row)."""
+              progress: Callable[[int, int, dict[str, Any]], None] | None = None,
+              attempts_log: str | Path | None = None) -> dict[str, Any]:
+    """Run every (novice, arm) attempt and return the contents of results.json (with ``attempts``: every row).
+    ``attempts_log``: a JSON-lines file that receives every attempt's row as soon as it is done (a long study
+    interrupted keeps what it measured)."""
     from ..datasets import load_demos
 
     params = anatomy or AnatomyParams()
@@ -332,6 +347,7 @@ def run_study(config: StudyConfig, *, policy_path: str | Path, demos_root: str |
         _init_worker(*init)
         results = (_job(*j) for j in jobs)
         for res in results:
+            _log_rows(attempts_log, res)
             rows.extend(res)
             done += len(res)
             if progress is not None:
@@ -343,6 +359,7 @@ def run_study(config: StudyConfig, *, policy_path: str | Path, demos_root: str |
 
             for fut in as_completed(futures):
                 res = fut.result()
+                _log_rows(attempts_log, res)
                 rows.extend(res)
                 done += len(res)
                 if progress is not None:
