@@ -1,7 +1,7 @@
 """Validation of the critic's opinion: the five tests of ``shared/reference/instructor-evidence.md`` §4.4.
 
     python benchmarks/critic_validation.py [--policy FILE] [--experts DEMOS] [--json FILE]
-                                           [--trials-dir DIR] [--record-only]
+                                           [--trials-dir DIR] [--record-only | --no-record]
                                            [--novice-trials 2] [--expert-trials 1] [--injections 8] [--seed 7]
 
 The critic (``--policy``: its ``policy.pt``; default: the cached default policy of
@@ -20,7 +20,8 @@ default cohort), and then scored on attempts it has never seen:
   the canal) or *aiming off axis* (full pitch and yaw increments, random signs, translation as the expert's).
 
 The simulations do not depend on the critic: they are recorded once into ``--trials-dir`` (default:
-``$HYSTEROGUIDE_CACHE/critic-validation/seed-S``) and reused, so ``--record-only`` can run before a policy exists.
+``$HYSTEROGUIDE_CACHE/critic-validation/seed-S``) and reused, so ``--record-only`` can run before a policy exists;
+``--no-record`` scores whatever has been recorded (the results file lists the attempts).
 
 The five tests and their thresholds (§4.4, "Ship it to trainees only if it passes all of these tests [E]"):
 
@@ -335,6 +336,17 @@ def test_gate(novices: list[dict], experts: list[dict]) -> dict:
                           for s in NOVICE_STYLES if any(t["name"].split("-")[1] == s.name for t in novices)}}
 
 
+def _provenance(policy: Path) -> dict | None:
+    """The training run's ``provenance.json`` beside the policy (the default policy's cache writes one)."""
+    import json
+
+    p = policy.parent / "provenance.json"
+    try:
+        return json.loads(p.read_text())
+    except (OSError, ValueError):
+        return None
+
+
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     ap.add_argument("--policy", type=Path, default=None)
@@ -342,7 +354,9 @@ def main() -> None:
     ap.add_argument("--json", type=Path, default=None)
     ap.add_argument("--trials-dir", type=Path, default=None)
     ap.add_argument("--record-only", action="store_true")
-    # small by default: on the 2-core machine a novice trial takes ~3 min, a slow expert's ~4 min, beside other work
+    ap.add_argument("--no-record", action="store_true")
+    # small by default: on the shared 2-core machine a novice trial took 1.5-25 min (the freezing styles are slow
+    # and push long), a slow expert's 4 min
     ap.add_argument("--novice-trials", type=int, default=2)
     ap.add_argument("--expert-trials", type=int, default=1)
     ap.add_argument("--injections", type=int, default=8)
@@ -350,7 +364,8 @@ def main() -> None:
     args = ap.parse_args()
     t_start = time.perf_counter()
     trials_dir = args.trials_dir or cache_dir() / "critic-validation" / f"seed-{args.seed}"
-    record_all(trials_dir, args)
+    if not args.no_record:
+        record_all(trials_dir, args)
     if args.record_only:
         return
     import torch
@@ -385,11 +400,14 @@ def main() -> None:
     result = {
         "passed": passed,
         "shown_to": "trainees and the research view" if passed else "the research view only",
-        **opinion.summary(), "policy": str(args.policy), "experts": str(experts_root),
+        **opinion.summary(), "policy": str(args.policy), "policy_provenance": _provenance(args.policy),
+        "experts": str(experts_root),
         "critic_fingerprint": opinion.critic.fingerprint(),
         "seed": args.seed, "trials": {"novices": len(novices), "fresh_experts": len(fresh),
                                       "injections": len(injections)},
-        "novice_outcomes": {t["name"]: t["outcome"] for t in novices},
+        "attempts": {t["name"]: {"outcome": t["outcome"], "F_i_Ns": t["F_i"], "trial_mean_z": t["mean_z"],
+                                 "gate_rate": t["gate_rate"], "steps": int(len(t["actions"]))}
+                     for t in novices + fresh},
         "tests": tests,
         "secondary_with_cohort_trials": {"what": "tests 1-3 with the cohort's 25 trials (leave one trial out) as the "
                                                  "experts; reported only, they decide nothing",

@@ -79,7 +79,8 @@ def main() -> None:
         ms = np.array(times[5:]) * 1e3  # the first calls include lazy initialisation
         rows.append({"agent": agent_name, "mode": mode, "steps": int(len(ms)), "median_ms": float(np.median(ms)),
                      "p95_ms": float(np.percentile(ms, 95)), "max_ms": float(ms.max()), "goal_ms": 5.0,
-                     "budget_ms": 1000 / 30, "machine": machine})
+                     "budget_ms": 1000 / 30, "machine": machine,
+                     "load_average_1min": os.getloadavg()[0]})  # other work on the machine inflates the times
     print(f"Instructor.step ({agent_name}); {machine}, one thread")
     print(f"{'mode':>12} {'steps':>6} {'median (ms)':>12} {'P95 (ms)':>10} {'max (ms)':>10} {'goal (ms)':>10}")
     for row in rows:
