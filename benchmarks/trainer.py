@@ -10,7 +10,8 @@ sequence (advance, steer, pause) runs for ``--seconds`` of wall time, at 1280x72
 - **stream**: frames the physics made and the server sent per second (the env's 30 Hz control rate is the
   display rate), frames dropped by the send window;
 - **real time**: simulated seconds per wall second of the trial (1.0 = the 150 physics steps per simulated second
-  are held), and the overruns (steps more than 3 frames late);
+  are held), the overruns (steps more than 3 frames late), and the server's cost per frame: the env step (5
+  physics steps) with the instructor's guidance, and the surface mapping with the frame's encoding;
 - **page**: frames drawn per second and the page's cost per drawn frame (vertex upload + both views' render
   calls + HUD, in JS; with SwiftShader most of the GL work happens inside the render call, so on a GPU the cost
   is that minus the rasterisation).
@@ -43,9 +44,11 @@ from hysteroguide.app import TrainerConfig  # noqa: E402
 ARGS = ["--headless=new", "--no-sandbox", "--disable-gpu", "--use-angle=swiftshader", "--enable-unsafe-swiftshader",
         "--disable-background-networking", "--disable-component-update", "--disable-sync", "--no-first-run",
         "--disable-quic"]
-# (key, seconds held): a slow passage pattern of advance, steer, hold
-SCRIPT = [("KeyW", 0.8), (None, 0.3), ("KeyW", 0.6), ("KeyD", 0.2), ("KeyW", 0.6), ("ArrowUp", 0.3), (None, 0.4),
-          ("KeyS", 0.2), ("KeyW", 0.5), ("KeyA", 0.2)]
+# (key, seconds held): into the first millimetres of the canal, then back and forth there with small steering
+# moves (net motion ~0, light contact: the cost of a person exploring the os, not of a ram into a wall, which
+# slows any step with many contact rows, issue 16)
+SCRIPT = [("KeyW", 0.3), (None, 0.3), ("KeyW", 0.2), ("KeyS", 0.2), ("KeyD", 0.2), ("KeyA", 0.2), (None, 0.3),
+          ("ArrowUp", 0.2), ("ArrowDown", 0.2), ("KeyW", 0.2), ("KeyS", 0.4)]
 
 
 def run_viewport(browser, app, url: str, size: tuple[int, int], seconds: float) -> dict:
@@ -58,7 +61,8 @@ def run_viewport(browser, app, url: str, size: tuple[int, int], seconds: float) 
     session = next(s for s in app.state.sessions if s.loop is not None)
     s0 = session.stats.to_dict()
     drawn0 = pg.evaluate("window.__hg.framesDrawn")
-    session.stats.latency_ms.clear()
+    for series in (session.stats.latency_ms, session.stats.step_ms, session.stats.frame_ms):
+        series.clear()
     t0 = time.monotonic()
     k = 0
     while time.monotonic() - t0 < seconds and session.loop is not None:
@@ -85,7 +89,7 @@ def run_viewport(browser, app, url: str, size: tuple[int, int], seconds: float) 
         "real_time_factor": rt, "overruns": s1["overruns"] - s0["overruns"],
         "page_frames_per_s": (page["drawn"] - drawn0) / wall,
         "page_ms_per_frame": {"p50": float(np.percentile(ms, 50)), "p95": float(np.percentile(ms, 95))},
-        "step_ms_last": page["h"].get("step_ms"),
+        "server_step_ms": s1["server_step_ms"], "server_frame_ms": s1["server_frame_ms"],
     }
 
 
@@ -121,13 +125,15 @@ def main() -> None:
     table = Table(title=f"web trainer ({what}, {res.anatomy.n_visual_faces} visual faces), {platform.machine()}, "
                         f"{os.cpu_count()} cores")
     for col in ("viewport", "key->server p50/p95 ms", "made/s", "sent/s", "dropped", "real time", "overruns",
-                "page frames/s", "page ms/frame p50/p95"):
+                "server step / frame ms p50", "page frames/s", "page ms/frame p50/p95"):
         table.add_column(col)
     for r in rows:
         lat = r["key_to_server_ms"]
         table.add_row(r["viewport"], f"{lat['p50']:.1f} / {lat['p95']:.1f}" if lat["n"] else "-",
                       f"{r['frames_made_per_s']:.1f}", f"{r['frames_sent_per_s']:.1f}", str(r["frames_dropped"]),
-                      f"{r['real_time_factor']:.2f}", str(r["overruns"]), f"{r['page_frames_per_s']:.1f}",
+                      f"{r['real_time_factor']:.2f}", str(r["overruns"]),
+                      f"{r['server_step_ms']['p50']:.1f} / {r['server_frame_ms']['p50']:.1f}",
+                      f"{r['page_frames_per_s']:.1f}",
                       f"{r['page_ms_per_frame']['p50']:.1f} / {r['page_ms_per_frame']['p95']:.1f}")
     Console().print(table)
     if args.json:

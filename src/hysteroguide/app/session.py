@@ -101,6 +101,8 @@ class Resources:
 @dataclass
 class SessionStats:
     latency_ms: deque = field(default_factory=lambda: deque(maxlen=2000))  # input message: page event -> here
+    step_ms: deque = field(default_factory=lambda: deque(maxlen=2000))  # env step + guidance, per frame
+    frame_ms: deque = field(default_factory=lambda: deque(maxlen=2000))  # surface mapping + frame encoding
     frames_made: int = 0
     frames_sent: int = 0
     frames_dropped: int = 0
@@ -113,7 +115,13 @@ class SessionStats:
         def pct(q: float) -> float | None:
             return float(np.percentile(lat, q)) if lat.size else None
 
+        def dist(values: deque) -> dict[str, float | None]:
+            v = np.asarray(values, dtype=float)
+            return {"p50": float(np.percentile(v, 50)) if v.size else None,
+                    "p95": float(np.percentile(v, 95)) if v.size else None}
+
         return {"input_latency_ms": {"n": int(lat.size), "p50": pct(50), "p95": pct(95), "max": pct(100)},
+                "server_step_ms": dist(self.step_ms), "server_frame_ms": dist(self.frame_ms),
                 "frames_made": self.frames_made, "frames_sent": self.frames_sent,
                 "frames_dropped": self.frames_dropped, "overruns": self.overruns, "messages": self.messages}
 
@@ -164,13 +172,17 @@ class RealTimeLoop(threading.Thread):
                 self.running.wait(0.1)
                 next_t = last = time.monotonic()
                 continue
+            t0 = time.perf_counter()
             header, pos = trial.step(s.current_axes())
             now = time.monotonic()
             self.wall_time += now - last
             last = now
             self.sim_time = header["t"]
             header["rt"] = round(self.sim_time / self.wall_time, 3) if self.wall_time > 0 else 1.0
-            s.publish_frame(encode_frame(header, pos))
+            frame = encode_frame(header, pos)
+            s.stats.step_ms.append(trial.step_cost_ms)  # env step + guidance
+            s.stats.frame_ms.append(1e3 * (time.perf_counter() - t0) - trial.step_cost_ms)  # mapping + encoding
+            s.publish_frame(frame)
             if trial.done:
                 return
             next_t += dt

@@ -20,11 +20,11 @@ from typing import Any
 
 import numpy as np
 
-from ..anatomy.sections import deformed_surface
 from ..datasets import EpisodeRecorder
 from ..envs.cervical_passage import CervicalPassageEnv, axis_from_angles
 from ..instructor import Guidance, Instructor
 from ..instructor.cues import scope_frame
+from ..physics.fem import map_bound_points
 from ..trajectory import Trajectory
 
 
@@ -103,6 +103,7 @@ class Trial:
         self.seq = 0
         self.last_guidance: Guidance | None = None
         self.step_cost_ms = 0.0
+        self._pos: np.ndarray | None = None
 
     def begin(self, seed: int) -> tuple[dict[str, Any], np.ndarray]:
         if self.view == "research" and self._ghost_policy is not None:
@@ -133,8 +134,12 @@ class Trial:
         return self.env.trajectory if self.done else None
 
     def positions(self) -> np.ndarray:
+        """The visual surface on the current tissue (barycentric mapping, numba: ~0.1 ms for 14.6 k vertices)."""
         anatomy = self.env.anatomy
-        return deformed_surface(anatomy, anatomy.visual, self.env.sim.node_positions())
+        vis = anatomy.visual
+        if self._pos is None or len(self._pos) != len(vis.tet_index):
+            self._pos = np.empty((len(vis.tet_index), 3))
+        return map_bound_points(self.env.sim.node_positions(), anatomy.tets, vis.tet_index, vis.weights, self._pos)
 
     def frame(self) -> tuple[dict[str, Any], np.ndarray]:
         """The frame header (everything the page shows besides the mesh) and the deformed surface."""

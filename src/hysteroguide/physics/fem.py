@@ -57,6 +57,18 @@ def corotational_force(x: np.ndarray, rest: np.ndarray, tets: np.ndarray, K_e: n
     return out
 
 
+def map_bound_points(x: np.ndarray, tets: np.ndarray, tet_index: np.ndarray, weights: np.ndarray,
+                     out: np.ndarray | None = None) -> np.ndarray:
+    """Points bound barycentrically to tetrahedra (a surface's ``tet_index`` and ``weights``) on node positions
+    ``x`` (N, 3): the mapping of the visual and collision surfaces onto the deforming tissue (numba)."""
+    if out is None:
+        out = np.empty((len(tet_index), 3))
+    kern.map_points(np.ascontiguousarray(x, dtype=np.float64), np.ascontiguousarray(tets, dtype=np.int64),
+                    np.ascontiguousarray(tet_index, dtype=np.int64), np.ascontiguousarray(weights, dtype=np.float64),
+                    out)
+    return out
+
+
 class CorotationalFEM:
     """Tissue state (positions, velocities, element rotations) and the pre-factorised implicit system."""
 
