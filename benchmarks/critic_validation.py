@@ -417,7 +417,9 @@ def main() -> None:
         "command": "python benchmarks/critic_validation.py " + " ".join(
             f"--{k.replace('_', '-')} {v}" for k, v in (("novice_trials", args.novice_trials),
                                                        ("expert_trials", args.expert_trials),
-                                                       ("injections", args.injections), ("seed", args.seed))),
+                                                       ("injections", args.injections), ("seed", args.seed),
+                                                       ("policy", args.policy), ("experts", experts_root)))
+                   + (" --no-record" if args.no_record else ""),
     }
     print(f"critic {opinion.critic.source}; gates {', '.join(opinion.gates)} "
           f"(distance > {opinion.distance_threshold:.2f}, |Q1-Q2| > {opinion.disagreement_threshold:.2f})")
