@@ -245,6 +245,7 @@ def test_instructor_evaluate_bad_input_exits_2_and_writes_nothing(small_demos, t
         (["--experts", str(root), "--policy", str(bad_policy)], "policy"),
         (["--experts", str(root), "--policy", str(tmp_path / "missing.pt")], "not found"),
         (["--workers", "0", "--experts", str(root)], "--workers"),
+        (["--input", "joystick", "--experts", str(root)], "input"),
     ]
     for i, (args, text) in enumerate(cases):
         out = tmp_path / f"out{i}"

@@ -29,6 +29,8 @@ def evaluate_cmd(
     tune: Annotated[bool, typer.Option("--tune", help="Run on the tuning seeds and styles instead of the held-out "
                                                       "ones (for development; not a result).")] = False,
     workers: Annotated[int, typer.Option(help="Worker processes.")] = 2,
+    input_: Annotated[str, typer.Option("--input", help="The novices' input device: gamepad (analogue) or "
+                                                        "keyboard (bang-bang).")] = "gamepad",
     trial_limit_s: Annotated[float | None, typer.Option(help="Time limit of a novice attempt (s); default 300 s. "
                                                              "Shorter only for smoke runs.")] = None,
 ) -> None:
@@ -46,9 +48,12 @@ def evaluate_cmd(
     if json_path is not None and json_path.exists() and json_path.is_dir():
         fail(f"--json {json_path}: is a folder")
     try:
+        from ..evaluation.follower import FollowerConfig
+
         limit = {} if trial_limit_s is None else {"trial_limit_s": trial_limit_s}
-        config = StudyConfig(n_novices=n, seed=seed, held_out=not tune, workers=workers, **limit)
-    except StudyError as exc:
+        config = StudyConfig(n_novices=n, seed=seed, held_out=not tune, workers=workers,
+                             follower=FollowerConfig(input=input_), **limit)
+    except (StudyError, ValueError) as exc:
         fail(str(exc))
     from ..anatomy import AnatomyError, AnatomyParams
     from ..instructor import CohortError, ExpertCohort
@@ -94,7 +99,8 @@ def evaluate_cmd(
     changed = {k: v for k, v in params.to_dict().items() if AnatomyParams().to_dict().get(k) != v}
     write_study_report(results, out, {"novices": n, "seed": seed, "held out": not tune,
                                       "anatomy": "default" + (f", except {changed}" if changed else ""),
-                                      "trial limit": f"{config.trial_limit_s:g} s", "policy": str(policy),
+                                      "trial limit": f"{config.trial_limit_s:g} s", "input": input_,
+                                      "policy": str(policy),
                                       "experts": str(experts), "workers": results["timings"]["workers"],
                                       "wall time": f"{t / 60:.1f} min"})
     if json_path is not None:
