@@ -292,3 +292,28 @@ def test_instructor_evaluate_smoke_run_writes_results_and_report(small_params, s
     page = (out / "report.html").read_text()
     assert "<img" in page and "sham" in page
     assert json.loads((tmp_path / "r.json").read_text())["seeds"] == data["seeds"]
+
+
+def test_default_policy_trains_once_into_the_cache(small_params, small_demos, tmp_path, monkeypatch):
+    """The cache path and the train-once-then-reuse logic, with a tiny schedule standing in for the fast preset."""
+    from hysteroguide.agents import load_policy, preset
+    from hysteroguide.evaluation import defaults
+    from hysteroguide.experts import generate
+
+    root, _ = small_demos
+    monkeypatch.setenv("HYSTEROGUIDE_CACHE", str(tmp_path / "cache"))
+    tiny = preset("fast").replace(**{"schedule.episodes": 1, "schedule.pretrain_updates": 5,
+                                     "schedule.learning_starts": 16, "sac.batch_size": 16, "schedule.eval_every": 0,
+                                     "schedule.buffer_size": 2000, "sac.hidden_sizes": (16, 16)})
+    monkeypatch.setattr(defaults, "_training_config", lambda seed: tiny.replace(**{"schedule.seed": seed}))
+    monkeypatch.setattr(generate, "default_demos", lambda params, progress=None: root)
+    path = defaults.default_policy_path(small_params, seed=3)
+    assert not path.exists() and path.parent.parent == tmp_path / "cache" / "policies"
+    stages = []
+    got = defaults.default_policy(small_params, seed=3, progress=lambda stage, info: stages.append(stage))
+    assert got == path and path.is_file() and "episode" in stages
+    assert not [p for p in path.parent.parent.iterdir() if p.name.startswith(".")]  # no temporary folder left
+    load_policy(path)
+    stamp = path.stat().st_mtime_ns
+    assert defaults.default_policy(small_params, seed=3) == path and path.stat().st_mtime_ns == stamp  # reused
+    assert defaults.default_policy_path(small_params, seed=4) != path
