@@ -20,7 +20,8 @@ default cohort), and then scored on attempts it has never seen:
   the canal) or *aiming off axis* (full pitch and yaw increments, random signs, translation as the expert's).
 
 The simulations do not depend on the critic: they are recorded once into ``--trials-dir`` (default:
-``$HYSTEROGUIDE_CACHE/critic-validation/seed-S``) and reused, so ``--record-only`` can run before a policy exists;
+``$HYSTEROGUIDE_CACHE/critic-validation/seed-S-<hash of the style tables>``) and reused, so ``--record-only``
+can run before a policy exists;
 ``--no-record`` scores whatever has been recorded (the results file lists the attempts).
 
 The five tests and their thresholds (§4.4, "Ship it to trainees only if it passes all of these tests [E]"):
@@ -46,6 +47,7 @@ to trainees only when that file says every test passed for that very critic.
 from __future__ import annotations
 
 import argparse
+import hashlib
 import os
 import platform
 import time
@@ -363,7 +365,9 @@ def main() -> None:
     ap.add_argument("--seed", type=int, default=7)
     args = ap.parse_args()
     t_start = time.perf_counter()
-    trials_dir = args.trials_dir or cache_dir() / "critic-validation" / f"seed-{args.seed}"
+    # keyed by the style tables too: recordings of other novice or expert traits are never reused
+    styles = hashlib.sha256(repr((NOVICE_STYLES, EXPERTS)).encode()).hexdigest()[:12]
+    trials_dir = args.trials_dir or cache_dir() / "critic-validation" / f"seed-{args.seed}-{styles}"
     if not args.no_record:
         record_all(trials_dir, args)
     if args.record_only:
