@@ -95,7 +95,7 @@ def _extract_rotation(A, q, R, max_iter):
     _quat_to_mat(q, R)
 
 
-@njit(cache=_CACHE, fastmath=True)
+@njit(cache=_CACHE, fastmath=True, inline="always")
 def _local_displacement(e, x, rest, tets, Dm_inv, quats, F, R, loc, max_iter):
     """R_e (warm-started polar rotation of F = Ds Dm^-1) and loc = R_e^T x_e - X_e (12,), the element's
     displacement in its unrotated frame."""
@@ -116,7 +116,7 @@ def _local_displacement(e, x, rest, tets, Dm_inv, quats, F, R, loc, max_iter):
             loc[3 * a + i] = acc - rest[na, i]
 
 
-@njit(cache=_CACHE, fastmath=True)
+@njit(cache=_CACHE, fastmath=True, inline="always")
 def _scatter_force(e, tets, K, R, loc, fl, out):
     """out -= R_e K_e loc."""
     for i in range(12):
