@@ -66,6 +66,23 @@ def build(params: AnatomyParams):
             fail(f"meshing failed for these parameters: {exc}")
 
 
+def load_cohort(experts: Path | None):
+    """The expert cohort of ``--experts`` (default: the cached default cohort); a missing or bad one is a one-line
+    error (exit 2)."""
+    from ..instructor import CohortError, ExpertCohort
+
+    if experts is None:
+        from ..experts.generate import default_demos_root
+
+        experts = default_demos_root(AnatomyParams())
+        if not experts.exists():
+            fail("no expert cohort: pass --experts DEMOS (make one with 'hysteroguide demos generate --out DEMOS')")
+    try:
+        return experts, ExpertCohort.from_demos(experts)
+    except (CohortError, AnatomyError) as exc:
+        fail(f"--experts {experts}: {exc}")
+
+
 def progress_bar() -> Progress:
     return Progress(TextColumn("[bold]{task.description}"), BarColumn(), TextColumn("{task.completed}/{task.total}"),
                     TimeElapsedColumn(), TimeRemainingColumn(), console=console, transient=False)

@@ -8,7 +8,7 @@ from typing import Annotated
 import typer
 from rich.table import Table
 
-from ._common import OutOpt, console, fail
+from ._common import OutOpt, console, fail, load_cohort
 
 
 def assess_cmd(
@@ -20,21 +20,12 @@ def assess_cmd(
     = None,
 ) -> None:
     """Assess attempts against the expert cohort: assessment.json and a self-contained assessment.html."""
-    from ..anatomy import AnatomyError, AnatomyParams
-    from ..experts.generate import default_demos_root
-    from ..instructor import CohortError, ExpertCohort, assess
+    from ..instructor import CohortError, assess
     from ..trajectory import Trajectory, TrajectoryError
 
     if out.exists() and (not out.is_dir() or any(out.iterdir())):
         fail(f"--out {out}: already holds files; choose a new folder (nothing was changed)")
-    if experts is None:
-        experts = default_demos_root(AnatomyParams())
-        if not experts.exists():
-            fail("no expert cohort: pass --experts DEMOS (make one with 'hysteroguide demos generate --out DEMOS')")
-    try:
-        cohort = ExpertCohort.from_demos(experts)
-    except (CohortError, AnatomyError) as exc:
-        fail(f"--experts {experts}: {exc}")
+    experts, cohort = load_cohort(experts)
     loaded = []
     for path in trajectories:
         try:

@@ -7,7 +7,7 @@ from typing import Annotated
 
 import typer
 
-from ._common import OutOpt, build, console, fail, progress_bar
+from ._common import OutOpt, build, console, fail, load_cohort, progress_bar
 
 instructor_app = typer.Typer(no_args_is_help=True, help="The virtual instructor: its evaluation on simulated novices.")
 
@@ -169,21 +169,9 @@ def likeness_cmd(
     json_path: Annotated[Path | None, typer.Option("--json", help="Also write the classifier here.")] = None,
 ) -> None:
     """Build (once) the expert-likeness classifier of a cohort against simulated novices; 'assess' then uses it."""
-    from ..anatomy import AnatomyError, AnatomyParams
-    from ..instructor import CohortError, ExpertCohort
-
     if not 1 <= trials <= 50:
         fail(f"--trials {trials} must be in [1, 50]")
-    if experts is None:
-        from ..experts.generate import default_demos_root
-
-        experts = default_demos_root(AnatomyParams())
-        if not experts.exists():
-            fail("no expert cohort: pass --experts DEMOS (make one with 'hysteroguide demos generate --out DEMOS')")
-    try:
-        cohort = ExpertCohort.from_demos(experts)
-    except (CohortError, AnatomyError) as exc:
-        fail(f"--experts {experts}: {exc}")
+    experts, cohort = load_cohort(experts)
     from ..evaluation.defaults import default_likeness
     from ..experts.novice import NOVICE_STYLES
     from ..instructor.likeness import likeness_cache_path
