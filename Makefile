@@ -19,8 +19,11 @@ $(STAMP): $(BIN)/python pyproject.toml
 
 setup: $(STAMP)
 
+# Two worker processes (pytest-xdist): the tests are single-threaded (torch and numba at one thread each), so two
+# cores run the suite in ~10 min instead of ~15. TEST_WORKERS=0 runs it in this process.
+TEST_WORKERS ?= 2
 test: $(STAMP) browser
-	$(BIN)/python -m pytest -q
+	$(BIN)/python -m pytest -q -n $(TEST_WORKERS)
 
 # The browser tests drive Debian's chromium through Playwright (never 'playwright install', which downloads
 # browsers). Installed here when missing and apt is usable (root); otherwise those tests skip and say why.

@@ -45,9 +45,10 @@ PHASES = {
 
 
 def backends() -> dict[str, object]:
-    """Name -> sim factory: our FEM with the elastic and with the viscoelastic tissue (issue 12), MuJoCo flex."""
+    """Name -> sim factory: our FEM with the viscoelastic tissue (the default since issue 12) and with the elastic
+    tissue (the model before it), MuJoCo flex."""
     out: dict[str, object] = {"fem": FemTissueSim,
-                              "fem-visco": functools.partial(FemTissueSim, tissue=TissueModel.named("viscoelastic"))}
+                              "fem-elastic": functools.partial(FemTissueSim, tissue=TissueModel("elastic"))}
     try:
         from hysteroguide.physics.mujoco_backend import MujocoTissueSim
 

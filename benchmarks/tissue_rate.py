@@ -1,6 +1,7 @@
 """Force against insertion speed, elastic vs viscoelastic tissue, and the relaxation after a stop at the os.
 
     python benchmarks/tissue_rate.py [--json FILE] [--plot FILE] [--speeds 1,2,5,10,20,30] [--set central]
+                                     [--workers 2]
     python benchmarks/tissue_rate.py --dt-check [--json FILE]     # dt 1/150 vs 1/600, added to FILE
 
 The scripted passage (tip along the centreline, shaft pivoting at the external os) on the default anatomy at each
@@ -115,12 +116,29 @@ def plot(rows: list[dict], holds: list[dict], path: Path) -> None:
     plt.close(fig)
 
 
+def _job(fn, tissue: TissueModel, speed_mm_s: float) -> dict:
+    return fn(build_anatomy(AnatomyParams()), tissue, speed_mm_s)
+
+
+def _run(jobs: list, workers: int, track) -> list[dict]:
+    if workers == 1:
+        return [_job(*j) for j in track(jobs, description="passages and holds")]
+    from concurrent.futures import ProcessPoolExecutor, as_completed
+
+    with ProcessPoolExecutor(max_workers=workers) as pool:
+        futures = [pool.submit(_job, *j) for j in jobs]
+        return [f.result() for f in track(as_completed(futures), total=len(futures),
+                                          description="passages and holds")]
+
+
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     ap.add_argument("--json", type=Path, default=None)
     ap.add_argument("--plot", type=Path, default=None)
     ap.add_argument("--speeds", default="1,2,5,10,20,30")
     ap.add_argument("--set", dest="series", default="central", choices=sorted(PRONY_SETS))
+    ap.add_argument("--workers", type=int, default=min(2, os.cpu_count() or 1),
+                    help="processes for the independent runs (default: one per core, at most 2)")
     ap.add_argument("--dt-check", action="store_true", help="only the timestep convergence check (dt 1/150 vs "
                                                              "1/600, peak |F|), printed and added to --json")
     args = ap.parse_args()
@@ -143,10 +161,13 @@ def main() -> None:
     speeds = [float(s) for s in args.speeds.split(",")]
     models = (TissueModel.named("viscoelastic", args.series), TissueModel("elastic"))
     t0 = time.perf_counter()
-    jobs = [(m, v) for m in models for v in speeds]
-    rows = [passage(anatomy, m, v) for m, v in track(jobs, description="passages")]
-    holds = [hold(anatomy, m, v) for m, v in track([(m, v) for m in models for v in (30.0, 2.0)],
-                                                     description="stop and hold")]
+    jobs = [(passage, m, v) for m in models for v in speeds] + [(hold, m, v) for m in models for v in (30.0, 2.0)]
+    jobs.sort(key=lambda j: j[2])  # slowest (longest) runs first, so the workers finish together
+    results = _run(jobs, max(1, args.workers), track)
+    rows = sorted((r for r in results if "speed_mm_s" in r), key=lambda r: (r["model"] != "viscoelastic",
+                                                                           r["speed_mm_s"]))
+    holds = sorted((r for r in results if "arrival_speed_mm_s" in r),
+                   key=lambda r: (r["model"] != "viscoelastic", -r["arrival_speed_mm_s"]))
     table = Table(title=f"force vs speed ({args.series} set), default anatomy, {platform.machine()}")
     for col in ("model", "mm/s", "peak |F| N", "∫|F|dt N·s", "F_FFT", "cavity"):
         table.add_column(col)
@@ -166,9 +187,13 @@ def main() -> None:
                       f"{h['force_at_stop_N']:.3f} N, then " + ", ".join(
                           f"{h[f'relaxed_fraction_{s:g}s']:.2f} at {s:g} s" for s in HOLD_S))
     if args.json:
+        import json
+
+        kept = json.loads(args.json.read_text()) if args.json.exists() else {}  # the --dt-check result stays
         write_json(args.json, {"machine": platform.platform(), "prony_set": args.series, "rows": rows,
-                               "hold": holds, "peak_ratio_30_over_2": ratios,
-                               "wall_s": time.perf_counter() - t0})
+                               "hold": holds, "peak_ratio_30_over_2": ratios, "workers": args.workers,
+                               "wall_s": time.perf_counter() - t0,
+                               **({"dt_check": kept["dt_check"]} if "dt_check" in kept else {})})
     if args.plot:
         plot(rows, holds, args.plot)
 

@@ -28,7 +28,9 @@ def small_cohort(small_anatomy, small_demos):
 def test_novice_styles_are_the_section3_mapping_of_their_experts():
     pairs = {"pusher": "steady", "eager": "brisk", "freezer": "cautious", "shaky": "tremulous"}
     for style in nv.NOVICE_STYLES:
-        e = expert_by_name(pairs[style.name])
+        e = nv.frozen_expert(pairs[style.name])  # the experts' hands the table was frozen on
+        current = expert_by_name(e.name)  # which differ from today's only in the aim (issue 12's recalibration)
+        assert e.aim_skill == nv.FROZEN_EXPERT_AIM_SKILL[e.name] and e.speed_mm_s == current.speed_mm_s
         # the §3 factors as calibrated and frozen in experts/novice.py (speed x0.5, aim skill -0.5: see there)
         assert style.speed_mm_s == pytest.approx(nv.SPEED_FACTOR * e.speed_mm_s) and nv.SPEED_FACTOR < 1
         assert style.comfort_force_n == pytest.approx(1.8 * e.comfort_force_n)

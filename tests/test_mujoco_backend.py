@@ -138,3 +138,10 @@ def test_scope_params_are_used(anatomy):
     j = mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_JOINT, "scope_x")
     assert m.jnt_stiffness[j] == 1000.0
     assert m.geom_friction[g][0] == anatomy.params.friction_coefficient
+
+
+def test_speed_dependent_friction_is_refused_with_the_field_named():
+    """The MuJoCo reference has only Coulomb friction: mu(v) (an FEM sensitivity option) is refused up front."""
+    anat = build_anatomy(AnatomyParams(target_tetrahedra=500, friction_speed_exponent=0.2))
+    with pytest.raises(ValueError, match="friction_speed_exponent=0.2"):
+        MujocoTissueSim(anat)

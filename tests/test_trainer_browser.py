@@ -145,7 +145,10 @@ def test_a_scripted_trial_ends_with_its_assessment(server, page):
     assert page.is_visible("#end-screen")
     rows = page.locator("#end-screen table.metrics tr").count()
     assert rows >= 8  # header + the seven assessed metrics
-    assert "time limit" in page.inner_text("#end-title")
+    # holding "advance" for the 3 s trial ends it at the time limit or, on the rate-stiffened viscoelastic tissue,
+    # at the unsafe-force stop: either way the end screen names the outcome
+    title = page.inner_text("#end-title")
+    assert "time limit" in title or "unsafe force" in title, title
     _shot(page, "trainer-assessment")
 
 

@@ -134,14 +134,15 @@ def test_scripted_passage_on_viscoelastic_tissue_reaches_the_cavity_without_pene
     assert rec.max_penetration_m.max() < FACET_TOLERANCE_MAX_M + FACET_SLACK_M + 0.01e-3  # as the elastic test
 
 
-def test_the_env_with_viscoelastic_tissue_passes_check_env(small_params):
+@pytest.mark.parametrize("tissue", ["viscoelastic", "elastic"])
+def test_the_env_passes_check_env_with_both_tissue_models(small_params, tissue):
     from gymnasium.utils.env_checker import check_env
 
     from hysteroguide.envs.cervical_passage import CervicalPassageEnv
     from hysteroguide.envs.config import EnvConfig
 
-    env = CervicalPassageEnv(small_params, config=EnvConfig(tissue="viscoelastic", tissue_set="high"))
-    assert env.sim.tissue.viscoelastic and env.sim.tissue.series.name == "high"
+    env = CervicalPassageEnv(small_params, config=EnvConfig(tissue=tissue, tissue_set="high"))
+    assert env.sim.tissue.kind == tissue and env.sim.tissue.series.name == "high"
     check_env(env, skip_render_check=True)
     with pytest.raises(ValueError, match="EnvConfig.tissue='jelly'"):
         EnvConfig(tissue="jelly")
@@ -167,3 +168,46 @@ def test_support_springs_relax_with_the_series(block):
     assert np.allclose(f, closed, rtol=1e-9)
     elastic = CorotationalFEM(sprung, DT, tissue=TissueModel("viscoelastic", series, relax_supports=False))
     assert elastic.material_level(moved)[:, 0].sum() == pytest.approx(-k * 1e-3 * len(sprung.nodes))
+
+
+def test_the_tissue_set_is_drawn_per_reset_when_random(small_params):
+    """tissue_set="random": one of low/central/high per reset from the env's np_random (recorded in the
+    trajectory's metadata), the same sequence for the same seed; the default config draws nothing extra."""
+    from hysteroguide.envs.cervical_passage import CervicalPassageEnv
+    from hysteroguide.envs.config import EnvConfig
+
+    assert EnvConfig().tissue == "viscoelastic" and EnvConfig().tissue_set == "central"
+
+    def sets(seed):
+        env = CervicalPassageEnv(small_params, config=EnvConfig(tissue_set="random"))
+        out = []
+        env.reset(seed=seed)
+        for _ in range(8):
+            assert env.sim.tissue.series.name == env.tissue_set
+            env.step(np.zeros(5))
+            out.append(env.current_trajectory().metadata["tissue_set"])
+            env.reset()
+        return out
+
+    drawn = sets(3)
+    assert drawn == sets(3)
+    assert len(set(drawn)) >= 2 and set(drawn) <= set(PRONY_SETS)
+    with pytest.raises(ValueError, match="EnvConfig.tissue_set='soft'"):
+        EnvConfig(tissue_set="soft")
+
+
+def test_speed_dependent_friction_is_off_by_default_and_clipped(small_anatomy):
+    """mu(v) = mu (v / 5 mm/s)^m within [0.5, 2] mu (reference §4.2); m = 0 (default) is Coulomb."""
+    from hysteroguide.anatomy import AnatomyError, AnatomyParams
+    from hysteroguide.physics.contact import ScopeContact
+    from hysteroguide.physics.fem_sim import FemTissueSim
+
+    sim = FemTissueSim(small_anatomy)
+    assert small_anatomy.params.friction_coefficient == 0.08 and sim.contact.friction_at(0.03) == 0.08
+    c = ScopeContact(sim.fem, sim.scope, 0.1, surface=sim.contact.surface, friction_speed_exponent=0.3)
+    assert c.friction_at(5e-3) == pytest.approx(0.1)
+    assert c.friction_at(20e-3) == pytest.approx(0.1 * 4**0.3)
+    assert c.friction_at(30.0) == pytest.approx(0.2)  # clipped at 2 mu
+    assert c.friction_at(0.0) == pytest.approx(0.05)  # clipped at 0.5 mu
+    with pytest.raises(AnatomyError, match="friction_speed_exponent"):
+        AnatomyParams(friction_speed_exponent=2.0)

@@ -127,8 +127,16 @@ class AnatomyParams:
         metadata=_range(0.1, 20.0, "frequency at which the Rayleigh damping matches loss_tangent [E]"),
     )
     friction_coefficient: float = field(
-        default=0.05,
-        metadata=_range(0.0, 1.0, "steel on wet mucosa 0.007-0.09 (Tribol Lett 2013; Commun Eng 2024); 0.02-0.1 [E]"),
+        default=0.08,
+        metadata=_range(0.0, 1.0, "Coulomb mu, central 0.08 of U(0.03, 0.15): GI mucosa 0.0004-0.09 and a lubricated "
+                                  "colonoscope 0.09 below, unlubricated needle-tissue 0.12-0.34 above "
+                                  "(tissue-viscoelasticity.md §4.2) [E]"),
+    )
+    friction_speed_exponent: float = field(
+        default=0.0,
+        metadata=_range(-1.0, 1.0, "sensitivity option mu(v) = mu (v / 5 mm/s)^m clipped to [0.5, 2] mu; 0 = rate-"
+                                   "independent (default); m ~ U(-0.1, 0.3), sign not established for mucosa "
+                                   "(tissue-viscoelasticity.md §2, §4.2) [E]"),
     )
     cervix_support_kpa_per_mm: float = field(
         default=0.5,
@@ -285,7 +293,8 @@ class AnatomyParams:
 
 TISSUE_FIELDS = frozenset({
     "external_os_young_kpa", "internal_os_young_kpa", "myometrium_young_kpa", "poisson_ratio", "density_kg_m3",
-    "loss_tangent", "damping_reference_hz", "friction_coefficient", "cervix_support_kpa_per_mm",
+    "loss_tangent", "damping_reference_hz", "friction_coefficient", "friction_speed_exponent",
+    "cervix_support_kpa_per_mm",
     "corpus_support_kpa_per_mm", "cervix_failure_force_n", "corpus_failure_force_n",
 })
 """Fields that change the tissue but not the geometry: meshes are shared across them."""

@@ -148,8 +148,9 @@ class CervicalPassageEnv(gym.Env):
         lim = np.array([OBS_POSITION_LIMIT_CM] * 3 + [math.pi] * 3 + [OBS_POSITION_LIMIT_CM] * 3
                        + [OBS_FORCE_LIMIT_N] * 3, dtype=np.float32)
         self.observation_space = spaces.Box(-lim, lim, dtype=np.float32)
-        self._sims: OrderedDict[AnatomyParams, TissueSim] = OrderedDict()
-        self.sim = self._sim_for(self.base_anatomy)
+        self._sims: OrderedDict[tuple[AnatomyParams, str], TissueSim] = OrderedDict()
+        self.tissue_set = "central" if self.config.tissue_set == "random" else self.config.tissue_set
+        self.sim = self._sim_for(self.base_anatomy, self.tissue_set)
         self.anatomy: Anatomy = self.sim.anatomy
         self._seed: int | None = None
         self._builder: TrajectoryBuilder | None = None
@@ -157,22 +158,22 @@ class CervicalPassageEnv(gym.Env):
         self._reset_state()
 
     # --- simulators ---------------------------------------------------------------------------------------
-    def _sim_for(self, params: AnatomyParams) -> TissueSim:
-        if params in self._sims:
-            self._sims.move_to_end(params)
-            return self._sims[params]
+    def _sim_for(self, params: AnatomyParams, tissue_set: str) -> TissueSim:
+        key = (params, tissue_set)
+        if key in self._sims:
+            self._sims.move_to_end(key)
+            return self._sims[key]
         anatomy = build_anatomy(params)
         if self.backend == "fem":
             from ..physics.fem_sim import FemTissueSim
             from ..physics.tissue import TissueModel
 
-            sim: TissueSim = FemTissueSim(anatomy, tissue=TissueModel.named(self.config.tissue,
-                                                                           self.config.tissue_set))
+            sim: TissueSim = FemTissueSim(anatomy, tissue=TissueModel.named(self.config.tissue, tissue_set))
         else:
             from ..physics.mujoco_backend import MujocoTissueSim
 
             sim = MujocoTissueSim(anatomy)
-        self._sims[params] = sim
+        self._sims[key] = sim
         while len(self._sims) > _SIM_CACHE_SIZE:
             self._sims.popitem(last=False)
         return sim
@@ -190,7 +191,11 @@ class CervicalPassageEnv(gym.Env):
         if seed is not None:
             self._seed = seed
         params = self.randomization.sample(self.base_anatomy, self.np_random)
-        self.sim = self._sim_for(params)
+        if self.config.tissue_set == "random":  # drawn only when asked, so other configs keep their draw sequence
+            from ..physics.tissue import PRONY_SETS
+
+            self.tissue_set = str(self.np_random.choice(sorted(PRONY_SETS)))
+        self.sim = self._sim_for(params, self.tissue_set)
         self.anatomy = self.sim.anatomy
         start = ScriptedInsertion(self.anatomy).initial_pose()
         noise = self.np_random.normal(size=5)
@@ -327,6 +332,7 @@ class CervicalPassageEnv(gym.Env):
         return {
             "anatomy": self.anatomy.params.to_dict(),
             "env_config": self.config.to_dict(),
+            "tissue_set": self.tissue_set,  # the set this episode ran on (drawn when tissue_set is "random")
             "reward_weights": dataclasses.asdict(self.weights),
             "backend": self.backend,
             "seed": self._seed,

@@ -74,9 +74,10 @@ class EnvConfig:
     checkpoint_tolerance_mm: float = 0.5  # a checkpoint counts once the tip is this close to passing it
     reset_noise_mm: float = 0.5  # start-pose noise: tip offset SD per axis
     reset_noise_deg: float = 1.0  # start-pose noise: axis tilt SD
-    tissue: str = "elastic"  # FEM tissue model: "elastic" or "viscoelastic" (physics/tissue.py; issue 12: the
-    # default moves to viscoelastic once the expert cohort is recalibrated on it)
-    tissue_set: str = "central"  # Prony set of the viscoelastic tissue: low / central / high
+    tissue: str = "viscoelastic"  # FEM tissue model: "viscoelastic" (Prony series, physics/tissue.py) or
+    # "elastic" (linear elastic with Rayleigh damping, the model before issue 12, kept for comparison)
+    tissue_set: str = "central"  # Prony set of the viscoelastic tissue: low / central / high, or "random": one of
+    # the three drawn per reset from the env's np_random (tissue-viscoelasticity.md §4.1 domain randomisation)
 
     def __post_init__(self) -> None:
         from ..physics.tissue import PRONY_SETS, TISSUE_MODELS
@@ -85,8 +86,9 @@ class EnvConfig:
             raise ValueError(f"EnvConfig.frame_skip={self.frame_skip!r} must be an integer in [1, 50]")
         if self.tissue not in TISSUE_MODELS:
             raise ValueError(f"EnvConfig.tissue={self.tissue!r} must be one of {', '.join(TISSUE_MODELS)}")
-        if self.tissue_set not in PRONY_SETS:
-            raise ValueError(f"EnvConfig.tissue_set={self.tissue_set!r} must be one of {', '.join(PRONY_SETS)}")
+        if self.tissue_set not in (*PRONY_SETS, "random"):
+            raise ValueError(f"EnvConfig.tissue_set={self.tissue_set!r} must be one of {', '.join(PRONY_SETS)} "
+                             "or random")
         for f in fields(self):
             if f.name in ("tissue", "tissue_set"):
                 continue

@@ -41,7 +41,8 @@ def env_from_settings(settings: dict[str, Any], **overrides: Any):
     if "anatomy" in s:
         kwargs["anatomy"] = AnatomyParams.from_dict(s["anatomy"])
     if "env_config" in s:
-        kwargs["config"] = EnvConfig(**s["env_config"])
+        # settings written before issue 12 have no "tissue" and ran on the elastic model
+        kwargs["config"] = EnvConfig(**{"tissue": "elastic", **s["env_config"]})
     if "reward_weights" in s:
         kwargs["reward_weights"] = RewardWeights(**s["reward_weights"])
     if s.get("randomization"):

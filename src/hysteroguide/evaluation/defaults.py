@@ -49,12 +49,14 @@ def _training_config(seed: int):
 def default_policy_path(anatomy: AnatomyParams | None = None, seed: int = 0) -> Path:
     """Where :func:`default_policy` keeps the policy of ``anatomy`` and ``seed`` (it may not exist yet)."""
     from ..agents.config import config_to_dict
+    from ..envs.config import EnvConfig
     from ..experts.generate import default_demos_root
 
     params = anatomy or AnatomyParams()
     key = hashlib.sha256(json.dumps({
         "anatomy": params.to_dict(), "seed": seed, "v": __version__, "format": POLICY_CACHE_FORMAT,
         "demos": default_demos_root(params).name, "config": config_to_dict(_training_config(seed)),
+        "env": EnvConfig().to_dict(),
     }, sort_keys=True, default=str).encode()).hexdigest()[:16]
     return cache_dir() / "policies" / f"{DEFAULT_PRESET}-{key}" / POLICY_FILE
 

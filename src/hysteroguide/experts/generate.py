@@ -19,7 +19,8 @@ from ..envs.cervical_passage import CervicalPassageEnv
 from ..metrics import attempt_metrics, paper_summary
 from .trials import expert_config, run_cohort
 
-COHORT_CACHE_FORMAT = 2  # bumped when the env's rewards or observations change (2: the last checkpoint)
+COHORT_CACHE_FORMAT = 3  # bumped when the env's rewards or observations change (2: the last checkpoint; 3: the
+# env config, hence the tissue model, in the key)
 
 PAPER_EXPERTS = {  # seed paper, Results: medians ± SD of 5 clinicians x 5 trials
     "max_force_N": (1.32, 0.79),
@@ -98,6 +99,6 @@ def default_demos(anatomy: AnatomyParams | None = None, *, seed: int = 0, worker
 def default_demos_root(anatomy: AnatomyParams, seed: int = 0) -> Path:
     """The cache folder of :func:`default_demos` for this anatomy and cohort seed."""
     key = hashlib.sha256(json.dumps({"anatomy": anatomy.to_dict(), "seed": seed, "v": __version__,
-                                     "format": COHORT_CACHE_FORMAT},
+                                     "format": COHORT_CACHE_FORMAT, "env": expert_config().to_dict()},
                                     sort_keys=True).encode()).hexdigest()[:16]
     return cache_dir() / "demos" / f"cohort-{key}"

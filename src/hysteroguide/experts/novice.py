@@ -116,9 +116,21 @@ def novice_from_expert(expert: ExpertStyle, name: str, os_pause: str, rationale:
     return NoviceStyle(**traits)
 
 
+# The novices were frozen on the experts' hands as they were at that commit. The experts' aim was recalibrated
+# afterwards for the viscoelastic tissue (issue 12: aim_skill 0.3 lower each, so that the cohort's F_i stays within
+# ±25 % of the paper's); the novices keep the aim they were built from, so that the frozen table stays what it was.
+FROZEN_EXPERT_AIM_SKILL = {"steady": 0.6, "brisk": 0.7, "cautious": 0.8, "hesitant": 0.5, "tremulous": 0.55}
+
+
+def frozen_expert(name: str) -> ExpertStyle:
+    """The cohort's expert ``name`` with the aim skill the novice table was frozen on."""
+    return replace(expert_by_name(name), aim_skill=FROZEN_EXPERT_AIM_SKILL[name])
+
+
 def _mean_expert() -> ExpertStyle:
-    """The cohort's mean hand (every numeric trait averaged over the five experts)."""
-    numeric = {k: float(np.mean([getattr(e, k) for e in EXPERTS])) for k in (
+    """The cohort's mean hand (every numeric trait averaged over the five experts, as frozen)."""
+    frozen = [frozen_expert(e.name) for e in EXPERTS]
+    numeric = {k: float(np.mean([getattr(e, k) for e in frozen])) for k in (
         "speed_mm_s", "submovement_mm", "corrective_probability", "dwell_s", "os_pause_s", "hesitation_probability",
         "hesitation_s", "comfort_force_n", "aim_skill", "tremor_rms_um", "tremor_hz", "isthmus_speed_factor",
         "speed_variability")}
@@ -127,14 +139,14 @@ def _mean_expert() -> ExpertStyle:
 
 # --- the frozen style table ---------------------------------------------------------------------------------------
 NOVICE_STYLES: tuple[NoviceStyle, ...] = (
-    novice_from_expert(expert_by_name("steady"), "pusher", "push",
+    novice_from_expert(frozen_expert("steady"), "pusher", "push",
                        "A trainee with a textbook model in mind who does not yet feel the os: steady's hand through "
                        "the §3 mapping, pushing through the internal os without a pause."),
-    novice_from_expert(expert_by_name("brisk"), "eager", "push",
+    novice_from_expert(frozen_expert("brisk"), "eager", "push",
                        "Confident too early: brisk's long submovements at novice speed, late back-off, no pause."),
-    novice_from_expert(expert_by_name("cautious"), "freezer", "freeze",
+    novice_from_expert(frozen_expert("cautious"), "freezer", "freeze",
                        "Anxious: cautious's short steps with doubled hesitation and a frozen, doubled os pause."),
-    novice_from_expert(expert_by_name("tremulous"), "shaky", "freeze",
+    novice_from_expert(frozen_expert("tremulous"), "shaky", "freeze",
                        "A tremulous beginner: the largest tremor (1.3 × 190 µm RMS), poor aim, a long os pause."),
 )
 HELD_OUT_STYLE: NoviceStyle = novice_from_expert(

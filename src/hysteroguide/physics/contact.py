@@ -32,6 +32,8 @@ CONTACT_MARGIN_M = 0.05e-3  # candidates: closer than this plus 2x what scope an
 PENETRATION_TOLERANCE_M = 2e-6  # a step leaving a feature deeper than this is re-solved with a wider margin
 DETECTION_CULL_M = 5e-3  # features farther than this beyond their vertices' reach are not measured [E]
 TIP_CONE_COS = 0.5  # tip force: rows on the tip hemisphere within 60° of the axis (design §5e) [E]
+FRICTION_REFERENCE_SPEED_M_S = 5e-3  # v_ref of the optional mu(v) (tissue-viscoelasticity.md §4.2) [E]
+FRICTION_SPEED_CLIP = (0.5, 2.0)  # mu(v) stays within [0.5, 2] mu_ref (tissue-viscoelasticity.md §4.2) [E]
 PGS_MAX_SWEEPS = 50
 PGS_TOLERANCE = 1e-4  # relative change of the multipliers: forces to ~1e-4 N (1e-5 with 150 sweeps gave
 # the same cohort medians to 4 digits and was 15 % slower)
@@ -93,10 +95,11 @@ class ScopeContact:
     """Detection and solution of the contact between the scope and the collision surface."""
 
     def __init__(self, fem: CorotationalFEM, scope: ScopeParams, friction: float,
-                 surface: CollisionSurface | None = None) -> None:
+                 surface: CollisionSurface | None = None, *, friction_speed_exponent: float = 0.0) -> None:
         self.fem = fem
         self.scope = scope
         self.mu = float(friction)
+        self.friction_speed_exponent = float(friction_speed_exponent)
         self.surface = surface or build_collision_surface(fem.anatomy, scope.radius_m)
         s = self.surface
         self.tet_index = s.vertex_tet
@@ -112,6 +115,16 @@ class ScopeContact:
         self._slot = np.full(len(fem.rest), -1, dtype=np.int64)
         self.state = self._detect(fem.x, fem.v, np.zeros(3), np.array([1.0, 0.0, 0.0]))
         self._trial = self.state
+
+    def friction_at(self, speed_m_s: float) -> float:
+        """mu at a scope speed: Coulomb ``mu`` (rate-independent, the default), or with the sensitivity option
+        mu(v) = mu (v / v_ref)^m clipped to [0.5, 2] mu (tissue-viscoelasticity.md §4.2)."""
+        m = self.friction_speed_exponent
+        if m == 0.0:
+            return self.mu
+        ratio = max(float(speed_m_s), 1e-9) / FRICTION_REFERENCE_SPEED_M_S
+        lo, hi = FRICTION_SPEED_CLIP
+        return self.mu * min(max(ratio**m, lo), hi)
 
     def reset(self) -> None:
         self._warm[:] = 0.0
@@ -183,7 +196,8 @@ class ScopeContact:
             nodes, w, pt, ct, cg, centre, axis, self.scope.radius_m, self._local, self.compliance, v_nodes,
             v_scope, w_scope, 1.0 / mass_eff, 1.0 / inertia_eff, dt, self._slot)
         lam = np.ascontiguousarray(self._warm[cand].ravel())
-        sweeps = ck.pgs_friction(W, b, self.mu, lam, PGS_MAX_SWEEPS, PGS_TOLERANCE)
+        mu = self.friction_at(float(np.linalg.norm(v_scope)))
+        sweeps = ck.pgs_friction(W, b, mu, lam, PGS_MAX_SWEEPS, PGS_TOLERANCE)
         forces = lam.reshape(k, 3)
         self._warm[self._warm_ids] = 0.0  # only the last step's candidates hold a warm start
         self._warm[cand] = forces

@@ -30,7 +30,8 @@ class FemTissueSim:
         self.tissue = tissue or TissueModel()
         self.fem = CorotationalFEM(anatomy, self.dt, tissue=self.tissue)
         self.body = RigidScope(self.scope, self.dt)
-        self.contact = ScopeContact(self.fem, self.scope, anatomy.params.friction_coefficient)
+        self.contact = ScopeContact(self.fem, self.scope, anatomy.params.friction_coefficient,
+                                    friction_speed_exponent=anatomy.params.friction_speed_exponent)
         self.monitor = FailureMonitor(anatomy)
         self._boundary = np.ascontiguousarray(np.concatenate([anatomy.inner_faces, anatomy.outer_faces]),
                                               dtype=np.int64)

@@ -135,6 +135,9 @@ def build_mjcf(anatomy: Anatomy, scope: ScopeParams, dt: float) -> str:
     young = mean_young_modulus(anatomy)
     beta = float(p.rayleigh_stiffness_s)
     mu = float(p.friction_coefficient)
+    if p.friction_speed_exponent != 0.0:
+        raise ValueError(f"friction_speed_exponent={p.friction_speed_exponent:g}: the speed-dependent friction is "
+                         "implemented by the FEM backend only; the MuJoCo reference needs 0")
     anchored = np.asarray(anatomy.anchored, dtype=bool)
     support = np.asarray(anatomy.support_stiffness_n_m, dtype=float)
 
