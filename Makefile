@@ -20,10 +20,12 @@ $(STAMP): $(BIN)/python pyproject.toml
 setup: $(STAMP)
 
 # Two worker processes (pytest-xdist): the tests are single-threaded (torch and numba at one thread each), so two
-# cores run the suite in ~10 min instead of ~15. TEST_WORKERS=0 runs it in this process.
+# cores run the suite in ~10 min instead of ~15. TEST_WORKERS=0 runs it in this process. The browser tests run
+# after, in one process of their own: inside an xdist worker the high-force browser test twice took its worker down.
 TEST_WORKERS ?= 2
 test: $(STAMP) browser
-	$(BIN)/python -m pytest -q -n $(TEST_WORKERS)
+	$(BIN)/python -m pytest -q -n $(TEST_WORKERS) --ignore=tests/test_trainer_browser.py
+	$(BIN)/python -m pytest -q tests/test_trainer_browser.py
 
 # The browser tests drive Debian's chromium through Playwright (never 'playwright install', which downloads
 # browsers). Installed here when missing and apt is usable (root); otherwise those tests skip and say why.

@@ -365,8 +365,10 @@ def main() -> None:
     ap.add_argument("--seed", type=int, default=7)
     args = ap.parse_args()
     t_start = time.perf_counter()
-    # keyed by the style tables too: recordings of other novice or expert traits are never reused
-    styles = hashlib.sha256(repr((NOVICE_STYLES, EXPERTS)).encode()).hexdigest()[:12]
+    # keyed by the style tables, the anatomy and the env settings (the tissue model among them) too: recordings of
+    # other traits or another tissue are never reused
+    styles = hashlib.sha256(repr((NOVICE_STYLES, EXPERTS, AnatomyParams(), expert_config(),
+                                  novice_config())).encode()).hexdigest()[:12]
     trials_dir = args.trials_dir or cache_dir() / "critic-validation" / f"seed-{args.seed}-{styles}"
     if not args.no_record:
         record_all(trials_dir, args)

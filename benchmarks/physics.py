@@ -1,6 +1,7 @@
 """Physics benchmark: our FEM and the MuJoCo flex reference on the same meshes and the same scripted path.
 
-    python benchmarks/physics.py [--json FILE] [--runs 3] [--sizes 2900,500] [--no-profile]
+    python benchmarks/physics.py [--json FILE] [--runs 3] [--sizes 2900,500] [--backends fem,fem-visco,mujoco]
+                                 [--no-profile]
 
 For each mesh size and backend: one warm-up (JIT compilation, caches), then ``--runs`` full scripted insertions;
 steps/s is the median over the runs (wall time of the physics steps only). A cProfile pass of one FEM run at
@@ -45,10 +46,9 @@ PHASES = {
 
 
 def backends() -> dict[str, object]:
-    """Name -> sim factory: our FEM with the viscoelastic tissue (the default since issue 12) and with the elastic
-    tissue (the model before it), MuJoCo flex."""
+    """Name -> sim factory: our FEM with the elastic and with the viscoelastic tissue (issue 12), MuJoCo flex."""
     out: dict[str, object] = {"fem": FemTissueSim,
-                              "fem-elastic": functools.partial(FemTissueSim, tissue=TissueModel("elastic"))}
+                              "fem-visco": functools.partial(FemTissueSim, tissue=TissueModel.named("viscoelastic"))}
     try:
         from hysteroguide.physics.mujoco_backend import MujocoTissueSim
 
@@ -117,6 +117,7 @@ def main() -> int:
     ap.add_argument("--json", type=Path, help="write the rows here")
     ap.add_argument("--runs", type=int, default=3)
     ap.add_argument("--sizes", default="2900,500", help="target tetrahedra, comma-separated")
+    ap.add_argument("--backends", default=None, help="comma-separated subset of fem, fem-visco, mujoco (default all)")
     ap.add_argument("--no-profile", action="store_true")
     args = ap.parse_args()
     if args.runs < 1:
@@ -129,6 +130,14 @@ def main() -> int:
         return 2
     rows = []
     impls = backends()
+    if args.backends:
+        wanted = args.backends.split(",")
+        unknown = [b for b in wanted if b not in impls]
+        if unknown or "fem" not in wanted:
+            print(f"error: --backends {args.backends!r}: must include fem and be among {', '.join(impls)}",
+                  file=sys.stderr)
+            return 2
+        impls = {k: v for k, v in impls.items() if k in wanted}
     for size in sizes:
         anatomy = build_anatomy(AnatomyParams(target_tetrahedra=size))
         for name, cls in impls.items():

@@ -4,6 +4,7 @@ the expert-likeness classifier and the ``instructor evaluate`` command's bad inp
 from __future__ import annotations
 
 import dataclasses
+import json
 
 import numpy as np
 import pytest
@@ -29,7 +30,7 @@ def test_novice_styles_are_the_section3_mapping_of_their_experts():
     pairs = {"pusher": "steady", "eager": "brisk", "freezer": "cautious", "shaky": "tremulous"}
     for style in nv.NOVICE_STYLES:
         e = nv.frozen_expert(pairs[style.name])  # the experts' hands the table was frozen on
-        current = expert_by_name(e.name)  # which differ from today's only in the aim (issue 12's recalibration)
+        current = expert_by_name(e.name)  # a recalibration of the experts changes only their aim
         assert e.aim_skill == nv.FROZEN_EXPERT_AIM_SKILL[e.name] and e.speed_mm_s == current.speed_mm_s
         # the §3 factors as calibrated and frozen in experts/novice.py (speed x0.5, aim skill -0.5: see there)
         assert style.speed_mm_s == pytest.approx(nv.SPEED_FACTOR * e.speed_mm_s) and nv.SPEED_FACTOR < 1
@@ -320,3 +321,30 @@ def test_default_policy_trains_once_into_the_cache(small_params, small_demos, tm
     stamp = path.stat().st_mtime_ns
     assert defaults.default_policy(small_params, seed=3) == path and path.stat().st_mtime_ns == stamp  # reused
     assert defaults.default_policy_path(small_params, seed=4) != path
+
+
+def test_a_reproduce_run_that_is_the_default_policy_is_published_into_its_cache(small_params, tmp_path, monkeypatch):
+    """reproduce --preset quick trains exactly the default policy's run: it is copied into that cache (without its
+    TensorBoard logs, with the provenance) so the trainer does not train it again; any other run is not."""
+    from types import SimpleNamespace
+
+    from hysteroguide.evaluation import defaults
+    from hysteroguide.experts.generate import default_demos_root
+
+    monkeypatch.setenv("HYSTEROGUIDE_CACHE", str(tmp_path / "cache"))
+    run = tmp_path / "train"
+    (run / "tensorboard").mkdir(parents=True)
+    (run / "policy.pt").write_bytes(b"weights")
+    result = SimpleNamespace(episodes=7, env_steps=70, updates=700, elapsed_s=1.0, stopped_early=True,
+                             success_rate_last=1.0)
+    cfg = defaults._training_config(0)
+    demos = default_demos_root(small_params)
+    other = cfg.replace(**{"schedule.seed": 1})
+    assert defaults.publish_default_policy(run, other, demos, result, small_params, 0) is None
+    assert defaults.publish_default_policy(run, cfg, tmp_path / "elsewhere", result, small_params, 0) is None
+    assert not (tmp_path / "cache" / "policies").exists() or not any((tmp_path / "cache" / "policies").iterdir())
+    path = defaults.publish_default_policy(run, cfg, demos, result, small_params, 0)
+    assert path == defaults.default_policy_path(small_params, 0) and path.read_bytes() == b"weights"
+    assert not (path.parent / "tensorboard").exists()
+    assert json.loads((path.parent / "provenance.json").read_text())["episodes"] == 7
+    assert not [p for p in path.parent.parent.iterdir() if p.name.startswith(".")]

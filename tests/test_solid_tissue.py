@@ -51,6 +51,26 @@ def test_capsule_pushed_into_a_block_stays_outside(default_anatomy, h_mm):
     assert res.tip_position[0] < 10 * MM + tol  # never through the clamped back face
 
 
+@pytest.mark.xfail(strict=True, raises=AssertionError,
+                   reason="issue 12: on the viscoelastic tissue a face ends 0.24 mm inside the scope (tolerance "
+                          "0.21 mm); remove this mark when the contact handles it")
+def test_capsule_pushed_into_a_viscoelastic_block_stays_outside(default_anatomy):
+    """The block push above on the viscoelastic tissue (stiffer at 30 mm/s): the known defect, kept visible."""
+    from hysteroguide.physics.tissue import TissueModel
+
+    block = _block_anatomy(default_anatomy, 6.0)
+    sim = FemTissueSim(block, tissue=TissueModel.named("viscoelastic"))
+    axis = np.array([1.0, 0.0, 0.0])
+    aim = np.array([0.0, 3.0 * MM, 3.0 * MM])
+    sim.reset(ScopePose.make(aim - 3 * MM * axis, axis))
+    tol = FACET_TOLERANCE_MAX_M + FACET_SLACK_M + 0.01 * MM
+    for k in range(1, 151):
+        res = sim.step(ScopePose.make(aim + (-3 * MM + 30e-3 * k * sim.dt) * axis, axis))
+        assert res.max_penetration_m < tol, f"step {k}: surface {res.max_penetration_m * 1e3:.3f} mm inside"
+        if res.failure is not None:
+            break
+
+
 # --- rams at the action limit on the anatomies --------------------------------------------------------------
 def _ram(action, anatomy=None, seed=0, steps=200, unsafe_force_n=10.0):
     env = CervicalPassageEnv(anatomy, config=EnvConfig(unsafe_force_n=unsafe_force_n))

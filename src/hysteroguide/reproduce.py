@@ -119,6 +119,10 @@ def reproduce(out: str | Path, preset: str = "quick", *, anatomy: AnatomyParams 
 
     result = Trainer(cfg, out / "train", env, demos=demos.transitions(), on_episode=on_episode).run()
     timings["training_s"] = time.perf_counter() - t0
+    if anatomy is None:  # the quick preset's run is the web trainer's default agent: cache it for the trainer too
+        from .evaluation.defaults import publish_default_policy
+
+        publish_default_policy(out / "train", cfg, demos_root, result, params, seed)
 
     # 3. evaluation (deterministic policy, episodes seeded apart from training)
     t0 = time.perf_counter()

@@ -89,16 +89,48 @@ def default_policy(anatomy: AnatomyParams | None = None, seed: int = 0, *,
         result = Trainer(cfg, tmp, env, demos=load_demos(demos_root).transitions(), tensorboard=False,
                          on_pretrain=lambda i, n: report("pretrain", {"done": i, "total": n}),
                          on_episode=lambda row: report("episode", {**row, "total": total})).run()
-        write_json(tmp / "provenance.json", {
-            "preset": DEFAULT_PRESET, "seed": seed, "anatomy": params.to_dict(), "demos": str(demos_root),
-            "hysteroguide_version": __version__, "episodes": result.episodes, "env_steps": result.env_steps,
-            "updates": result.updates, "elapsed_s": result.elapsed_s, "stopped_early": result.stopped_early,
-            "success_rate_last_20": result.success_rate_last})
-        try:
-            os.rename(tmp, run)
-        except OSError:  # another process finished first: use theirs
-            if not path.is_file():
-                raise
+        _finish(tmp, path, params, seed, demos_root, result)
+    finally:
+        if tmp.exists():
+            shutil.rmtree(tmp, ignore_errors=True)
+    return path
+
+
+def _finish(tmp: Path, path: Path, params: AnatomyParams, seed: int, demos_root: Path, result) -> None:
+    """Write the provenance into the finished run ``tmp`` and rename it into place (atomically)."""
+    write_json(tmp / "provenance.json", {
+        "preset": DEFAULT_PRESET, "seed": seed, "anatomy": params.to_dict(), "demos": str(demos_root),
+        "hysteroguide_version": __version__, "episodes": result.episodes, "env_steps": result.env_steps,
+        "updates": result.updates, "elapsed_s": result.elapsed_s, "stopped_early": result.stopped_early,
+        "success_rate_last_20": result.success_rate_last})
+    try:
+        os.rename(tmp, path.parent)
+    except OSError:  # another process finished first: use theirs
+        if not path.is_file():
+            raise
+
+
+def publish_default_policy(run_dir: str | Path, config, demos_root: Path, result,
+                           anatomy: AnatomyParams | None = None, seed: int = 0) -> Path | None:
+    """Put a finished training run into :func:`default_policy`'s cache when it *is* that run (the fast preset with
+    ``schedule.seed=seed`` on the default cohort of ``anatomy``), so ``hysteroguide reproduce --preset quick`` and
+    the web trainer share one agent instead of training it twice. Returns the cached ``policy.pt``, or ``None`` when
+    the run is another one (nothing is written then). The run folder is copied (without its TensorBoard logs)."""
+    from ..agents.config import config_to_dict
+    from ..experts.generate import default_demos_root
+
+    params = anatomy or AnatomyParams()
+    if (config_to_dict(config) != config_to_dict(_training_config(seed))
+            or Path(demos_root).resolve() != default_demos_root(params).resolve()):
+        return None
+    path = default_policy_path(params, seed)
+    if path.is_file():
+        return path
+    path.parent.parent.mkdir(parents=True, exist_ok=True)
+    tmp = Path(tempfile.mkdtemp(dir=path.parent.parent, prefix=f".{path.parent.name}."))
+    try:
+        shutil.copytree(run_dir, tmp, ignore=shutil.ignore_patterns("tensorboard"), dirs_exist_ok=True)
+        _finish(tmp, path, params, seed, Path(demos_root), result)
     finally:
         if tmp.exists():
             shutil.rmtree(tmp, ignore_errors=True)
