@@ -19,6 +19,7 @@ from __future__ import annotations
 
 import argparse
 import math
+import sys
 from pathlib import Path
 
 import numpy as np
@@ -40,7 +41,7 @@ def decompose(t: np.ndarray, force_n: np.ndarray) -> dict[str, float]:
             "closed_form": LEAK_FACTOR * len(x) * float(x[-1] - x[0])}
 
 
-def main() -> None:
+def main() -> int:
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     ap.add_argument("--demos", type=Path, default=None, help="a demonstration dataset (default: the cached cohort)")
     ap.add_argument("--json", type=Path, default=None)
@@ -48,14 +49,19 @@ def main() -> None:
     from rich.console import Console
     from rich.table import Table
 
-    from hysteroguide.datasets import load_demos
+    from hysteroguide.datasets import DatasetError, load_demos
 
     if args.demos is None:
         from hysteroguide.experts.generate import default_demos
 
         args.demos = default_demos()
+    try:
+        demos = load_demos(args.demos)
+    except DatasetError as exc:
+        print(f"error: --demos {exc}", file=sys.stderr)
+        return 2
     rows = []
-    for ep in load_demos(args.demos):
+    for ep in demos:
         tr = ep.load_trajectory()
         rows.append({"who": str(ep.metadata.get("expert", "?")), "trial": ep.metadata.get("trial"),
                      **decompose(tr.time_s, tr.force_n)})
@@ -83,7 +89,8 @@ def main() -> None:
         write_json(args.json, {"demos": str(args.demos), "rows": rows, "medians": med,
                                "leakage_share_median": float(np.median(share)),
                                "paper_implied_end_force_N": implied, "leak_factor": LEAK_FACTOR})
+    return 0
 
 
 if __name__ == "__main__":
-    main()
+    sys.exit(main())
