@@ -92,11 +92,13 @@ def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     ap.add_argument("--steps-per-anatomy", type=int, default=2000)
     ap.add_argument("--unsafe-force", type=float, default=10.0)
+    ap.add_argument("--tissue", choices=("elastic", "viscoelastic"), default=EnvConfig().tissue,
+                    help="tissue model of the FEM (default: the env's)")
     ap.add_argument("--json", default=None)
     args = ap.parse_args()
     rows = []
     for name, params in ANATOMIES.items():
-        env = CervicalPassageEnv(params, config=EnvConfig(unsafe_force_n=args.unsafe_force))
+        env = CervicalPassageEnv(params, config=EnvConfig(unsafe_force_n=args.unsafe_force, tissue=args.tissue))
         rng = np.random.default_rng(0)
         pol = policies(rng)
         total, rnd = 0, 0

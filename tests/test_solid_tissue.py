@@ -27,12 +27,18 @@ def _block_anatomy(base, h_mm: float):
     return block_specimen(base, h_mm=h_mm, clamp_back=True)
 
 
+@pytest.mark.parametrize("tissue", ["elastic", "viscoelastic"])
 @pytest.mark.parametrize("h_mm", [1.0, 3.0, 6.0])  # mesh size 0.4x, 1.2x and 2.4x the 2.5 mm scope radius
-def test_capsule_pushed_into_a_block_stays_outside(default_anatomy, h_mm):
+def test_capsule_pushed_into_a_block_stays_outside(default_anatomy, h_mm, tissue):
     """Pushed at the action limit towards the clamped back face, the block's surface stays ahead of the tip to
-    within the faceting tolerance at every step, until the tissue fails (an event, never a silent pass)."""
+    within the faceting tolerance at every step, until the tissue fails (an event, never a silent pass). The
+    viscoelastic wall (1.5x stiffer at 30 mm/s than at 1 s) moves under the tip far enough in a step that the
+    contact linearised at the step's start alone left a face 0.24 mm inside: the projection pass on the trial
+    state (ScopeContact.project) keeps it out."""
+    from hysteroguide.physics.tissue import TissueModel
+
     block = _block_anatomy(default_anatomy, h_mm)
-    sim = FemTissueSim(block)
+    sim = FemTissueSim(block, tissue=TissueModel(tissue))
     axis = np.array([1.0, 0.0, 0.0])
     # aim between vertices: the centre of a cell face, where vertex-only contact let the tip through
     aim = np.array([0.0, 0.5 * h_mm * MM, 0.5 * h_mm * MM])
@@ -49,26 +55,6 @@ def test_capsule_pushed_into_a_block_stays_outside(default_anatomy, h_mm):
         assert res.tissue_depth_m < 3 * MM
     assert peak > 1.0  # the block pushed back
     assert res.tip_position[0] < 10 * MM + tol  # never through the clamped back face
-
-
-@pytest.mark.xfail(strict=True, raises=AssertionError,
-                   reason="issue 12: on the viscoelastic tissue a face ends 0.24 mm inside the scope (tolerance "
-                          "0.21 mm); remove this mark when the contact handles it")
-def test_capsule_pushed_into_a_viscoelastic_block_stays_outside(default_anatomy):
-    """The block push above on the viscoelastic tissue (stiffer at 30 mm/s): the known defect, kept visible."""
-    from hysteroguide.physics.tissue import TissueModel
-
-    block = _block_anatomy(default_anatomy, 6.0)
-    sim = FemTissueSim(block, tissue=TissueModel.named("viscoelastic"))
-    axis = np.array([1.0, 0.0, 0.0])
-    aim = np.array([0.0, 3.0 * MM, 3.0 * MM])
-    sim.reset(ScopePose.make(aim - 3 * MM * axis, axis))
-    tol = FACET_TOLERANCE_MAX_M + FACET_SLACK_M + 0.01 * MM
-    for k in range(1, 151):
-        res = sim.step(ScopePose.make(aim + (-3 * MM + 30e-3 * k * sim.dt) * axis, axis))
-        assert res.max_penetration_m < tol, f"step {k}: surface {res.max_penetration_m * 1e3:.3f} mm inside"
-        if res.failure is not None:
-            break
 
 
 # --- rams at the action limit on the anatomies --------------------------------------------------------------

@@ -85,10 +85,14 @@ def test_a_rigid_rotation_of_an_unstrained_block_stays_stress_free(block):
 
 @pytest.mark.parametrize("series", ["low"])  # the least damped set
 def test_free_vibration_with_the_fixed_matrix_does_not_gain_energy(small_anatomy, series):
-    """10^4 steps of the free small cervix (beta = 0.01 s) after a velocity kick: the energy decays."""
+    """10^4 steps of the free small cervix after a velocity kick: the energy decays, even with beta = 0.01 s
+    (beta/dt = 1.5, the free FEM's bound; the default is higher for contact, physics/tissue.py)."""
+    import dataclasses
+
     from hysteroguide.physics.fem import CorotationalFEM
 
-    fem = CorotationalFEM(small_anatomy, DT, tissue=TissueModel.named("viscoelastic", series))
+    tissue = dataclasses.replace(TissueModel.named("viscoelastic", series), rayleigh_stiffness_s=0.01)
+    fem = CorotationalFEM(small_anatomy, DT, tissue=tissue)
     rng = np.random.default_rng(0)
     free = fem.free_nodes
     fem.v[free] = rng.normal(scale=0.02, size=(int(free.sum()), 3))  # 2 cm/s random kick

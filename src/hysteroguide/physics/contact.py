@@ -52,7 +52,17 @@ class ContactSolution:
 
     @property
     def n_active(self) -> int:
-        return int(np.count_nonzero(self.forces[:, 0] > 0.0))
+        """Features carrying a normal force (a feature with rows in both passes of a step counts once)."""
+        return len(np.unique(self.features[self.forces[:, 0] > 0.0]))
+
+    def joined(self, other: ContactSolution) -> ContactSolution:
+        """This solution and a projection pass's (:meth:`ScopeContact.project`) as one set of rows: forces,
+        torques and the scatter onto the tissue are sums over the rows."""
+        if not len(other.features):
+            return self
+        return ContactSolution(*(np.concatenate([getattr(self, f), getattr(other, f)]) for f in
+                                 ("features", "nodes", "weights", "closest_t", "frames", "levers", "forces")),
+                               self.sweeps + other.sweeps)
 
     def force_on_scope(self) -> np.ndarray:
         return -np.einsum("ka,kar->r", self.forces, self.frames) if len(self.features) else np.zeros(3)
@@ -183,26 +193,48 @@ class ScopeContact:
               w_scope: np.ndarray, mass_eff: float, inertia_eff: float, cand: np.ndarray) -> ContactSolution:
         """Contact forces for the step, given unconstrained velocities (committed detection) and the
         candidate features."""
-        dt = self.fem.dt
         k = len(cand)
         if k == 0:
             self._warm[self._warm_ids] = 0.0
             self._warm_ids = cand
             return _empty_solution()
-        st, s = self.state, self.surface
+        lam = np.ascontiguousarray(self._warm[cand].ravel())
+        mu = self.friction_at(float(np.linalg.norm(v_scope)))
+        sol = self._solve_rows(self.state, cand, v_nodes, centre, axis, v_scope, w_scope, mass_eff, inertia_eff,
+                               mu, lam)
+        self._warm[self._warm_ids] = 0.0  # only the last step's candidates hold a warm start
+        self._warm[cand] = sol.forces
+        self._warm_ids = cand
+        return sol
+
+    def project(self, centre: np.ndarray, axis: np.ndarray, mass_eff: float, inertia_eff: float,
+                margin: float) -> ContactSolution:
+        """A projection pass on the trial state (:meth:`trial_gaps`): normal impulses (no friction) that push
+        the features closer than ``margin`` back to a gap >= 0, linearised where they are now. The first solve
+        is linearised at the start of the step; when a step moves or turns the surface under the scope by a
+        large part of a millimetre (a stiff viscoelastic wall at 30 mm/s, a face whose closest point only
+        becomes interior during the step) that linearisation leaves a feature inside; this pass, as the
+        post-stabilisation of constraint solvers, corrects it with the same Delassus operator. The impulses
+        are velocity corrections with the step's other forces (they are reported in the contact force)."""
+        st = self._trial
+        cand = np.flatnonzero(st.gap < margin)
+        if not len(cand):
+            return _empty_solution()
+        zero = np.zeros(3)
+        return self._solve_rows(st, cand, np.zeros(self.fem.x.shape), centre, axis,
+                                zero, zero, mass_eff, inertia_eff, 0.0, np.zeros(3 * len(cand)))
+
+    def _solve_rows(self, st: _Detection, cand: np.ndarray, v_nodes: np.ndarray, centre: np.ndarray,
+                    axis: np.ndarray, v_scope: np.ndarray, w_scope: np.ndarray, mass_eff: float,
+                    inertia_eff: float, mu: float, lam: np.ndarray) -> ContactSolution:
+        s = self.surface
         nodes, w, pt, ct, cg = ck.gather_rows(cand, st.points, st.gap, st.close_t, s.edges, s.triangles,
                                               st.edge_s, st.face_b, self.vertex_nodes, self.weights)
         frames, levers, W, b = ck.assemble_contact(
             nodes, w, pt, ct, cg, centre, axis, self.scope.radius_m, self._local, self.compliance, v_nodes,
-            v_scope, w_scope, 1.0 / mass_eff, 1.0 / inertia_eff, dt, self._slot)
-        lam = np.ascontiguousarray(self._warm[cand].ravel())
-        mu = self.friction_at(float(np.linalg.norm(v_scope)))
+            v_scope, w_scope, 1.0 / mass_eff, 1.0 / inertia_eff, self.fem.dt, self._slot)
         sweeps = ck.pgs_friction(W, b, mu, lam, PGS_MAX_SWEEPS, PGS_TOLERANCE)
-        forces = lam.reshape(k, 3)
-        self._warm[self._warm_ids] = 0.0  # only the last step's candidates hold a warm start
-        self._warm[cand] = forces
-        self._warm_ids = cand
-        return ContactSolution(cand, nodes, w, ct, frames, levers, forces, sweeps)
+        return ContactSolution(cand, nodes, w, ct, frames, levers, lam.reshape(len(cand), 3), sweeps)
 
     def nodal_forces(self, sol: ContactSolution) -> np.ndarray:
         """Contact forces on the tissue nodes (N, 3)."""

@@ -15,6 +15,8 @@ from .types import PHYSICS_DT_S, ScopeParams, ScopePose, SimulationUnstable, Ste
 
 DEPTH_SAMPLES_BEHIND_CENTRE_M = (0.0, 2.5e-3, 5.0e-3, 7.5e-3)  # the distal 10 mm of the scope, with the apex
 MAX_RESOLVES = 4
+MAX_PROJECTIONS = 3  # projection passes on the trial state when a feature is still inside (contact.project) [E]
+PROJECTION_TOLERANCE_M = 5e-6  # ...deeper than this: 5 µm, 1/40 of the faceting tolerance [E]
 
 
 class FemTissueSim:
@@ -116,6 +118,19 @@ class FemTissueSim:
             if not missed.any():
                 break
             margin *= 4.0  # a feature outside the candidate set would enter the scope: widen and re-solve
+        for _attempt in range(MAX_PROJECTIONS):
+            if not gaps.min() < -PROJECTION_TOLERANCE_M:
+                break
+            corr = self.contact.project(centre_new, axis_new, body.mass_eff, body.inertia_eff, CONTACT_MARGIN_M)
+            v_tissue = v_tissue + dt * fem.solve(self.contact.nodal_forces(corr))
+            v_scope = v_scope + dt * corr.force_on_scope() / body.mass_eff
+            w_scope = w_scope + dt * corr.torque_on_scope() / body.inertia_eff
+            sol = sol.joined(corr)
+            x_new = fem.x + dt * v_tissue
+            centre_new = body.centre + dt * v_scope
+            axis_new = rotate(body.axis, dt * w_scope)
+            axis_new = axis_new / np.linalg.norm(axis_new)
+            gaps = self.contact.trial_gaps(x_new, v_tissue, centre_new, axis_new)
         fem.advance(v_tissue)
         body.advance(v_scope, w_scope)
         self._time += dt

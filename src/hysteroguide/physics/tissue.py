@@ -26,8 +26,16 @@ import numpy as np
 
 TISSUE_MODELS = ("elastic", "viscoelastic")
 ANCHOR_TIME_S = 1.0  # the anatomy's moduli are E(1 s) (reference §4.1) [E]
-VISCO_RAYLEIGH_S = 0.01  # smallest stable stiffness-proportional damping beta with the fixed matrix (beta/dt >= 1.5,
-# the FEM prototype notes; reference §3c.7) [S]; the Prony branches carry the physical damping
+VISCO_RAYLEIGH_S = 0.03  # stiffness-proportional damping beta with the fixed matrix; the Prony branches carry the
+# physical damping. The smallest value that stays stable under contact, with a margin, measured [E]: beta/dt >= 1.5
+# (0.01 s, the FEM prototype notes, reference §3c.7) is stable for the free FEM, but the 1000 N ram at the
+# anteflexed stenotic os (tests/test_solid_tissue.py) drags elements 20 mm and blows up (the fixed matrix misses
+# their rotation): reset seed 1 blows up with 0.01-0.0175 and ends in perforation from 0.02; seeds 0, 2, 3 blow up
+# with 0.02 and end in perforation with 0.025 and 0.03. Hostile benchmark at a 1000 N cap (`benchmarks/hostile.py
+# --tissue viscoelastic --unsafe-force 1000 --steps-per-anatomy 1000`): "unstable" in 9 of 23 episodes with 0.02,
+# 6 of 23 with 0.03, 5 of 21 with the elastic model (beta 0.064). Cost: the total tan(delta) of the central set
+# (Prony + 2 pi f beta c E0 / E') is 0.55 / 0.98 / 2.1 at 1 / 3 / 10 Hz (0.36 / 0.49 / 0.81 with 0.01; the
+# elastic model's 2 pi f beta: 0.40 / 1.2 / 4.0; published 0.35-0.45 over 1-30 Hz)
 
 
 @dataclass(frozen=True)
