@@ -1,6 +1,6 @@
 """Physics benchmark: our FEM and the MuJoCo flex reference on the same meshes and the same scripted path.
 
-    python benchmarks/physics.py [--json FILE] [--runs 3] [--sizes 2900,500] [--backends fem,fem-visco,mujoco]
+    python benchmarks/physics.py [--json FILE] [--runs 3] [--sizes 2900,500] [--backends fem,fem-elastic,mujoco]
                                  [--no-profile]
 
 For each mesh size and backend: one warm-up (JIT compilation, caches), then ``--runs`` full scripted insertions;
@@ -46,9 +46,10 @@ PHASES = {
 
 
 def backends() -> dict[str, object]:
-    """Name -> sim factory: our FEM with the elastic and with the viscoelastic tissue (issue 12), MuJoCo flex."""
+    """Name -> sim factory: our FEM with its default (viscoelastic) tissue and with the elastic one (the model
+    before issue 12), MuJoCo flex (elastic only)."""
     out: dict[str, object] = {"fem": FemTissueSim,
-                              "fem-visco": functools.partial(FemTissueSim, tissue=TissueModel.named("viscoelastic"))}
+                              "fem-elastic": functools.partial(FemTissueSim, tissue=TissueModel("elastic"))}
     try:
         from hysteroguide.physics.mujoco_backend import MujocoTissueSim
 
@@ -117,7 +118,7 @@ def main() -> int:
     ap.add_argument("--json", type=Path, help="write the rows here")
     ap.add_argument("--runs", type=int, default=3)
     ap.add_argument("--sizes", default="2900,500", help="target tetrahedra, comma-separated")
-    ap.add_argument("--backends", default=None, help="comma-separated subset of fem, fem-visco, mujoco (default all)")
+    ap.add_argument("--backends", default=None, help="comma-separated subset of fem, fem-elastic, mujoco (default all)")
     ap.add_argument("--no-profile", action="store_true")
     args = ap.parse_args()
     if args.runs < 1:

@@ -30,7 +30,7 @@ def test_novice_styles_are_the_section3_mapping_of_their_experts():
     pairs = {"pusher": "steady", "eager": "brisk", "freezer": "cautious", "shaky": "tremulous"}
     for style in nv.NOVICE_STYLES:
         e = nv.frozen_expert(pairs[style.name])  # the experts' hands the table was frozen on
-        current = expert_by_name(e.name)  # a recalibration of the experts changes only their aim
+        current = expert_by_name(e.name)  # which differ from today's only in the aim (issue 12's recalibration)
         assert e.aim_skill == nv.FROZEN_EXPERT_AIM_SKILL[e.name] and e.speed_mm_s == current.speed_mm_s
         # the §3 factors as calibrated and frozen in experts/novice.py (speed x0.5, aim skill -0.5: see there)
         assert style.speed_mm_s == pytest.approx(nv.SPEED_FACTOR * e.speed_mm_s) and nv.SPEED_FACTOR < 1

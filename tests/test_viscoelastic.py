@@ -180,7 +180,7 @@ def test_the_tissue_set_is_drawn_per_reset_when_random(small_params):
     from hysteroguide.envs.cervical_passage import CervicalPassageEnv
     from hysteroguide.envs.config import EnvConfig
 
-    assert EnvConfig().tissue == "elastic" and EnvConfig().tissue_set == "central"
+    assert EnvConfig().tissue == "viscoelastic" and EnvConfig().tissue_set == "central"
 
     def sets(seed):
         env = CervicalPassageEnv(small_params, config=EnvConfig(tissue="viscoelastic", tissue_set="random"))
@@ -207,7 +207,7 @@ def test_speed_dependent_friction_is_off_by_default_and_clipped(small_anatomy):
     from hysteroguide.physics.fem_sim import FemTissueSim
 
     sim = FemTissueSim(small_anatomy)
-    assert small_anatomy.params.friction_coefficient == 0.05 and sim.contact.friction_at(0.03) == 0.05
+    assert small_anatomy.params.friction_coefficient == 0.08 and sim.contact.friction_at(0.03) == 0.08
     c = ScopeContact(sim.fem, sim.scope, 0.1, surface=sim.contact.surface, friction_speed_exponent=0.3)
     assert c.friction_at(5e-3) == pytest.approx(0.1)
     assert c.friction_at(20e-3) == pytest.approx(0.1 * 4**0.3)

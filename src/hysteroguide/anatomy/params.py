@@ -127,10 +127,10 @@ class AnatomyParams:
         metadata=_range(0.1, 20.0, "frequency at which the Rayleigh damping matches loss_tangent [E]"),
     )
     friction_coefficient: float = field(
-        default=0.05,
-        metadata=_range(0.0, 1.0, "Coulomb mu, within U(0.03, 0.15) (centre 0.08): GI mucosa 0.0004-0.09 and a "
-                                  "lubricated colonoscope 0.09 below, unlubricated needle-tissue 0.12-0.34 above "
-                                  "(tissue-viscoelasticity.md §4.2); 0.05 while the cohort is calibrated on it [E]"),
+        default=0.08,
+        metadata=_range(0.0, 1.0, "Coulomb mu, central 0.08 of U(0.03, 0.15): GI mucosa 0.0004-0.09 and a lubricated "
+                                  "colonoscope 0.09 below, unlubricated needle-tissue 0.12-0.34 above "
+                                  "(tissue-viscoelasticity.md §4.2) [E]"),
     )
     friction_speed_exponent: float = field(
         default=0.0,

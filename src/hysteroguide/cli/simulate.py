@@ -17,9 +17,9 @@ def simulate(
     set_: SetOpt = None,
     backend: Annotated[str, typer.Option(help="Tissue backend: fem (ours) or mujoco (reference).")] = "fem",
     speed_mm_s: Annotated[float, typer.Option(help="Insertion speed along the centreline (mm/s).")] = 4.0,
-    tissue: Annotated[str | None, typer.Option(help="FEM tissue model: elastic (the default) or viscoelastic "
-                                                    "(Prony series, issue 12). The MuJoCo reference backend is "
-                                                    "elastic only.")] = None,
+    tissue: Annotated[str | None, typer.Option(help="FEM tissue model: viscoelastic (Prony series, the default) "
+                                                    "or elastic (the model before issue 12). The MuJoCo "
+                                                    "reference backend is elastic only.")] = None,
     tissue_set: Annotated[str, typer.Option(help="Prony set of the viscoelastic tissue: low, central or "
                                                  "high.")] = "central",
     json_path: Annotated[Path | None, typer.Option("--json", help="Also write the summary JSON here.")] = None,
@@ -30,7 +30,7 @@ def simulate(
     if backend not in ("fem", "mujoco"):
         fail(f"--backend {backend!r}: allowed values are fem, mujoco")
     if tissue is None:
-        tissue = "elastic"
+        tissue = "viscoelastic" if backend == "fem" else "elastic"
     if tissue not in TISSUE_MODELS:
         fail(f"--tissue {tissue!r}: allowed values are {', '.join(TISSUE_MODELS)}")
     if tissue_set not in PRONY_SETS:

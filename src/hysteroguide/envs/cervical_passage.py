@@ -114,7 +114,9 @@ class CervicalPassageEnv(gym.Env):
     ## Version history
     - v0: first release (paper state, action and reward); solid tissue (contact against vertices, edges and
       faces of the lumen and the outer surface), tissue failure outcomes and in-order checkpoints added in place
-      (issue 18: before, the scope could pass through walls).
+      (issue 18: before, the scope could pass through walls); the viscoelastic tissue and mu = 0.08 made the
+      defaults in place (issue 12; ``EnvConfig(tissue="elastic")`` and ``AnatomyParams(friction_coefficient=0.05)``
+      give the dynamics before it).
     """
 
     metadata = {"render_modes": ["rgb_array"], "render_fps": 30}

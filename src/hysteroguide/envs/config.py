@@ -74,9 +74,8 @@ class EnvConfig:
     checkpoint_tolerance_mm: float = 0.5  # a checkpoint counts once the tip is this close to passing it
     reset_noise_mm: float = 0.5  # start-pose noise: tip offset SD per axis
     reset_noise_deg: float = 1.0  # start-pose noise: axis tilt SD
-    tissue: str = "elastic"  # FEM tissue model: "elastic" (linear elastic with Rayleigh damping) or "viscoelastic"
-    # (Prony series, physics/tissue.py). Viscoelastic is not the default yet: on it a 30 mm/s push into a block
-    # leaves a face 0.24 mm inside the scope (tolerance 0.21 mm) and a ram at a stenotic os goes unstable (issue 12)
+    tissue: str = "viscoelastic"  # FEM tissue model: "viscoelastic" (Prony series, physics/tissue.py) or
+    # "elastic" (linear elastic with Rayleigh damping, the model before issue 12, kept for comparison)
     tissue_set: str = "central"  # Prony set of the viscoelastic tissue: low / central / high, or "random": one of
     # the three drawn per reset from the env's np_random (tissue-viscoelasticity.md §4.1 domain randomisation)
 

@@ -7,10 +7,12 @@ of the paper's experts (F_max 1.32 N, t_e 18.98 s, F_i 14.29 N·s) with a spread
 hands and one slow, hesitant one (the paper's t_e SD was 19.3 s). ``hysteroguide demos stats`` prints the
 comparison.
 
-On the viscoelastic tissue with mu = 0.08 (issue 12, not the default yet) these traits give F_i 9.41 N·s
-(−34 %): the tissue relaxes during the pauses and slow advances. Lowering every ``aim_skill`` by 0.3 gave F_max
-1.48 N (+12 %), t_e 22.89 s (+21 %), F_i 11.09 N·s (−22 %) there (README, "Expert demonstrations"): the
-recalibration to apply when the viscoelastic tissue becomes the default.
+Recalibrated for the viscoelastic tissue and mu = 0.08 (issue 12): with the traits calibrated on the elastic
+tissue, F_i fell to 9.41 N·s (−34 %), because the tissue relaxes during the pauses and slow advances; every
+``aim_skill`` was lowered by 0.3 (more levering of the canal), which gives F_max 1.53 N (+16 %), t_e 23.13 s
+(+22 %), F_i 11.23 N·s (−21 %) (README, "Expert demonstrations"). F_FFT (4.7× the paper's) is not a target: it is
+dominated by the spectral leakage of the attempt's end force and by the in-band content of long trials
+(``benchmarks/fft_leakage.py``).
 """
 
 from __future__ import annotations
@@ -22,35 +24,35 @@ EXPERTS: tuple[ExpertStyle, ...] = (
         name="steady",
         rationale="The textbook hand: moderate speed, few corrections, a deliberate pause at the internal os.",
         speed_mm_s=6.0, submovement_mm=5.0, corrective_probability=0.3, dwell_s=0.3, os_pause_s=2.5,
-        hesitation_probability=0.05, hesitation_s=1.0, comfort_force_n=1.3, aim_skill=0.6,
+        hesitation_probability=0.05, hesitation_s=1.0, comfort_force_n=1.3, aim_skill=0.3,
         tremor_rms_um=80.0, tremor_hz=10.0,
     ),
     ExpertStyle(
         name="brisk",
         rationale="Experienced and quick: long submovements, short dwell, tolerates a little more force.",
         speed_mm_s=8.0, submovement_mm=7.0, corrective_probability=0.2, dwell_s=0.2, os_pause_s=2.0,
-        hesitation_probability=0.02, hesitation_s=0.8, comfort_force_n=1.6, aim_skill=0.7,
+        hesitation_probability=0.02, hesitation_s=0.8, comfort_force_n=1.6, aim_skill=0.4,
         tremor_rms_um=60.0, tremor_hz=10.5,
     ),
     ExpertStyle(
         name="cautious",
         rationale="Gentle above all: backs off early, short submovements, a long pause at the internal os.",
         speed_mm_s=4.5, submovement_mm=3.5, corrective_probability=0.45, dwell_s=0.5, os_pause_s=4.0,
-        hesitation_probability=0.1, hesitation_s=1.5, comfort_force_n=1.0, aim_skill=0.8,
+        hesitation_probability=0.1, hesitation_s=1.5, comfort_force_n=1.0, aim_skill=0.5,
         tremor_rms_um=100.0, tremor_hz=9.5,
     ),
     ExpertStyle(
         name="hesitant",
         rationale="Consistent but slow: frequent hesitations and corrections, the cohort's long trials.",
         speed_mm_s=3.0, submovement_mm=3.0, corrective_probability=0.6, dwell_s=0.8, os_pause_s=4.0,
-        hesitation_probability=0.2, hesitation_s=2.0, comfort_force_n=1.1, aim_skill=0.5,
+        hesitation_probability=0.2, hesitation_s=2.0, comfort_force_n=1.1, aim_skill=0.2,
         tremor_rms_um=140.0, tremor_hz=9.0,
     ),
     ExpertStyle(
         name="tremulous",
         rationale="Average pace with a marked physiological tremor (upper end of 50-200 µm RMS).",
         speed_mm_s=6.0, submovement_mm=4.5, corrective_probability=0.35, dwell_s=0.4, os_pause_s=2.5,
-        hesitation_probability=0.08, hesitation_s=1.2, comfort_force_n=1.3, aim_skill=0.55,
+        hesitation_probability=0.08, hesitation_s=1.2, comfort_force_n=1.3, aim_skill=0.25,
         tremor_rms_um=190.0, tremor_hz=11.0,
     ),
 )

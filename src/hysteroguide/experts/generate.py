@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import dataclasses
 import hashlib
 import json
 import os
@@ -17,10 +18,12 @@ from ..anatomy import AnatomyParams
 from ..datasets import DEFAULT_DATASET_ID, DemoDataset, RecordedEpisode, dataset_dir, load_demos
 from ..envs.cervical_passage import CervicalPassageEnv
 from ..metrics import attempt_metrics, paper_summary
+from ..physics.tissue import TissueModel
+from .cohort import EXPERTS
 from .trials import expert_config, run_cohort
 
-COHORT_CACHE_FORMAT = 3  # bumped when the env's rewards or observations change (2: the last checkpoint; 3: the
-# env config, hence the tissue model, in the key)
+COHORT_CACHE_FORMAT = 4  # bumped when the env's rewards or observations change (2: the last checkpoint; 3: the
+# env config, hence the tissue model, in the key; 4: the experts' traits and the tissue model's parameters too)
 
 PAPER_EXPERTS = {  # seed paper, Results: medians ± SD of 5 clinicians x 5 trials
     "max_force_N": (1.32, 0.79),
@@ -99,6 +102,8 @@ def default_demos(anatomy: AnatomyParams | None = None, *, seed: int = 0, worker
 def default_demos_root(anatomy: AnatomyParams, seed: int = 0) -> Path:
     """The cache folder of :func:`default_demos` for this anatomy and cohort seed."""
     key = hashlib.sha256(json.dumps({"anatomy": anatomy.to_dict(), "seed": seed, "v": __version__,
-                                     "format": COHORT_CACHE_FORMAT, "env": expert_config().to_dict()},
+                                     "format": COHORT_CACHE_FORMAT, "env": expert_config().to_dict(),
+                                     "experts": [dataclasses.asdict(e) for e in EXPERTS],
+                                     "tissue": repr(TissueModel.named(expert_config().tissue))},
                                     sort_keys=True).encode()).hexdigest()[:16]
     return cache_dir() / "demos" / f"cohort-{key}"

@@ -116,9 +116,9 @@ def novice_from_expert(expert: ExpertStyle, name: str, os_pause: str, rationale:
     return NoviceStyle(**traits)
 
 
-# The novices were frozen on the experts' hands as they were at that commit. The experts' aim is what a calibration
-# changes (issue 12 measured 0.3 lower for the viscoelastic tissue); the novices keep the aim they were built from,
-# so that a recalibration of the experts leaves the frozen table as it is.
+# The novices were frozen on the experts' hands as they were at that commit. The experts' aim was recalibrated
+# afterwards for the viscoelastic tissue (issue 12: aim_skill 0.3 lower each, so that the cohort's F_i stays within
+# ±25 % of the paper's); the novices keep the aim they were built from, so that the frozen table stays what it was.
 FROZEN_EXPERT_AIM_SKILL = {"steady": 0.6, "brisk": 0.7, "cautious": 0.8, "hesitant": 0.5, "tremulous": 0.55}
 
 

@@ -120,14 +120,13 @@ PRONY_SETS: dict[str, PronySeries] = {
 
 @dataclass(frozen=True)
 class TissueModel:
-    """Which material the FEM integrates: ``kind`` "elastic" (the default, see below) or "viscoelastic" (the Prony
-    ``series`` and
+    """Which material the FEM integrates: ``kind`` "viscoelastic" (the default: the Prony ``series`` and
     ``rayleigh_stiffness_s``, by default the smallest stable beta; with ``relax_supports`` the zero-length
     support springs of the corpus relax with the same series, their history per node in the world frame:
-    isotropic springs to fixed points need no rotation). "elastic" is co-rotational linear elastic with Rayleigh
-    damping beta from the anatomy's loss tangent."""
+    isotropic springs to fixed points need no rotation) or "elastic" (co-rotational linear elastic with Rayleigh
+    damping beta from the anatomy's loss tangent, the model before issue 12)."""
 
-    kind: str = "elastic"
+    kind: str = "viscoelastic"
     series: PronySeries = field(default_factory=lambda: PRONY_SETS["central"])
     rayleigh_stiffness_s: float = VISCO_RAYLEIGH_S
     relax_supports: bool = True  # the corpus's support springs (parametrium, ligaments, bowel: soft tissue too)
