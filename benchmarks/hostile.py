@@ -84,7 +84,9 @@ def episode(env: CervicalPassageEnv, act, seed: int, limit: int) -> dict:
             worst_run = max(worst_run, run)
         if terminated or truncated:
             break
+    failure = info.get("failure") or {}
     return {"outcome": info["outcome"], "steps": steps, "depth_max_mm": depth_max * 1e3, "deep_run": worst_run,
+            "criterion": failure.get("criterion"), "failure_force_n": failure.get("tip_force_n"),
             "error": error, "wall_s": time.perf_counter() - t0}
 
 
@@ -122,7 +124,7 @@ def main() -> None:
                 continue
             steps = sum(r["steps"] for r in sel)
             wall = sum(r["wall_s"] for r in sel)
-            outs = Counter(r["outcome"] for r in sel)
+            outs = Counter(r["outcome"] + (f" ({r['criterion']})" if r.get("criterion") else "") for r in sel)
             print(f"{name:<22} {pname:<14} {len(sel):>8} {steps:>6} {steps / wall:>8.1f} "
                   f"{max(r['depth_max_mm'] for r in sel):>12.2f} {max(r['deep_run'] for r in sel):>8} "
                   f"{sum(r['error'] is not None for r in sel):>6}  "
