@@ -87,6 +87,26 @@ class FemTissueSim:
         self._node_flag[rows] = True
         return float(ck.min_volume_ratio(self.fem.x, self.fem.tets, self.fem.volumes, self._node_flag))
 
+    def _with_impulses(self, sol: ContactSolution, v_tissue: np.ndarray, v_scope: np.ndarray,
+                       w_scope: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """The velocities with a contact solution's impulses added (unchanged when it has no rows)."""
+        if not len(sol.features):
+            return v_tissue, v_scope, w_scope
+        dt, body = self.dt, self.body
+        return (v_tissue + dt * self.fem.solve(self.contact.nodal_forces(sol)),
+                v_scope + dt * sol.force_on_scope() / body.mass_eff,
+                w_scope + dt * sol.torque_on_scope() / body.inertia_eff)
+
+    def _trial(self, v_tissue: np.ndarray, v_scope: np.ndarray,
+               w_scope: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """Scope centre and axis after a step with these velocities, and the trial gaps of every feature there."""
+        dt, body = self.dt, self.body
+        centre_new = body.centre + dt * v_scope
+        axis_new = rotate(body.axis, dt * w_scope)
+        axis_new = axis_new / np.linalg.norm(axis_new)  # as RigidScope.advance will commit it
+        gaps = self.contact.trial_gaps(self.fem.x + dt * v_tissue, v_tissue, centre_new, axis_new)
+        return centre_new, axis_new, gaps
+
     def step(self, command: ScopePose) -> StepResult:
         if self.unstable is not None:
             raise SimulationUnstable(f"simulation already unstable ({self.unstable}); call reset()")
@@ -100,16 +120,8 @@ class FemTissueSim:
             cand = self.contact.candidates(body.v, body.omega, body.axis, margin)
             sol = self.contact.solve(v_free, body.centre, body.axis, vs_free, ws_free,
                                      body.mass_eff, body.inertia_eff, cand)
-            v_tissue, v_scope, w_scope = v_free, vs_free, ws_free
-            if len(sol.features):
-                v_tissue = v_free + dt * fem.solve(self.contact.nodal_forces(sol))
-                v_scope = vs_free + dt * sol.force_on_scope() / body.mass_eff
-                w_scope = ws_free + dt * sol.torque_on_scope() / body.inertia_eff
-            x_new = fem.x + dt * v_tissue
-            centre_new = body.centre + dt * v_scope
-            axis_new = rotate(body.axis, dt * w_scope)
-            axis_new = axis_new / np.linalg.norm(axis_new)  # as RigidScope.advance will commit it
-            gaps = self.contact.trial_gaps(x_new, v_tissue, centre_new, axis_new)
+            v_tissue, v_scope, w_scope = self._with_impulses(sol, v_free, vs_free, ws_free)
+            centre_new, axis_new, gaps = self._trial(v_tissue, v_scope, w_scope)
             if not gaps.min() < -PENETRATION_TOLERANCE_M:
                 break  # (fast path: nothing is deep at all)
             missed = gaps < -PENETRATION_TOLERANCE_M
@@ -122,15 +134,9 @@ class FemTissueSim:
             if not gaps.min() < -PROJECTION_TOLERANCE_M:
                 break
             corr = self.contact.project(centre_new, axis_new, body.mass_eff, body.inertia_eff, CONTACT_MARGIN_M)
-            v_tissue = v_tissue + dt * fem.solve(self.contact.nodal_forces(corr))
-            v_scope = v_scope + dt * corr.force_on_scope() / body.mass_eff
-            w_scope = w_scope + dt * corr.torque_on_scope() / body.inertia_eff
+            v_tissue, v_scope, w_scope = self._with_impulses(corr, v_tissue, v_scope, w_scope)
             sol = sol.joined(corr)
-            x_new = fem.x + dt * v_tissue
-            centre_new = body.centre + dt * v_scope
-            axis_new = rotate(body.axis, dt * w_scope)
-            axis_new = axis_new / np.linalg.norm(axis_new)
-            gaps = self.contact.trial_gaps(x_new, v_tissue, centre_new, axis_new)
+            centre_new, axis_new, gaps = self._trial(v_tissue, v_scope, w_scope)
         fem.advance(v_tissue)
         body.advance(v_scope, w_scope)
         self._time += dt
