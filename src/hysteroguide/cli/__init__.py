@@ -12,7 +12,7 @@ from __future__ import annotations
 import typer
 
 from .. import __version__
-from . import anatomy, assess, demos, evaluate, instructor, reproduce, simulate, train, trainer
+from . import anatomy, assess, demos, evaluate, haptic, instructor, reproduce, simulate, train, trainer
 from ._common import console, fail, load_params
 
 app = typer.Typer(
@@ -39,6 +39,7 @@ app.command()(reproduce.reproduce)
 app.command("assess")(assess.assess_cmd)
 app.add_typer(instructor.instructor_app, name="instructor")
 app.command()(trainer.trainer)
+app.command()(haptic.haptic)
 
 
 def main() -> None:  # pragma: no cover - console entry point
