@@ -75,6 +75,24 @@ def test_same_inputs_give_identical_records(small_anatomy):
         np.testing.assert_array_equal(value, b.arrays()[key], err_msg=key)
 
 
+def test_dense_contact_response_equals_the_sparse_solve(small_anatomy):
+    """The contact correction read from the precomputed A^-1 rows (issue 16) is the sparse back-substitution it
+    replaced, at every contact step of a passage (tight tolerance)."""
+    sim = FemTissueSim(small_anatomy)
+    script = ScriptedInsertion(small_anatomy, speed_m_s=8e-3)
+    sim.reset(script.initial_pose())
+    compared = 0
+    while sim.time_s < 3.0:
+        sim.step(script.pose(sim.time_s))
+        sol = sim.last_contact
+        if sol is not None and len(sol.features) and (sol.forces[:, 0] > 0).any():
+            dense = sim.contact.tissue_response(sol)
+            sparse = sim.fem.solve(sim.contact.nodal_forces(sol))
+            np.testing.assert_allclose(dense, sparse, rtol=0, atol=1e-9 * np.abs(sparse).max())
+            compared += 1
+    assert compared > 50
+
+
 def test_force_scales_about_linearly_with_young_modulus(small_anatomy, small_run):
     p = small_anatomy.params
     stiff = build_anatomy(p.replace(external_os_young_kpa=2 * p.external_os_young_kpa,

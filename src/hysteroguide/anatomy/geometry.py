@@ -106,7 +106,7 @@ class CanalGeometry:
         out[~inside] = s[~inside, None] * self.tangent(np.zeros(1))
         return out
 
-    @property
+    @functools.cached_property
     def corpus_axis(self) -> np.ndarray:
         return self.tangent(np.array([self.bend_end_m + 1.0]))[0]
 
@@ -114,18 +114,18 @@ class CanalGeometry:
     def lateral_axis(self) -> np.ndarray:
         return np.array([0.0, 1.0, 0.0])
 
-    @property
+    @functools.cached_property
     def ap_axis(self) -> np.ndarray:
         return _unit(np.cross(self.corpus_axis, self.lateral_axis))
 
-    @property
+    @functools.cached_property
     def cavity_centre(self) -> np.ndarray:
         """On the corpus axis, with the cavity's lower pole _CANAL_OVERLAP_MM before the internal os."""
         base = self.point(np.array([self.bend_end_m]))[0]
         back = self.bend_end_m - self.canal_length_m + _CANAL_OVERLAP_MM * MM
         return base + self.corpus_axis * (self.cavity_semi_axes_m[0] - back)
 
-    @property
+    @functools.cached_property
     def cavity_frame(self) -> np.ndarray:
         """Rows: corpus axis, lateral, antero-posterior."""
         return np.stack([self.corpus_axis, self.lateral_axis, self.ap_axis])

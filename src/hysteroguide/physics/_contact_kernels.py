@@ -291,7 +291,8 @@ def assemble_contact(cnodes, cw, cpoint, ct, cgap, centre, axis, radius, local, 
     Per candidate: frame rows (normal out of the scope, shaft tangent, circumferential tangent), the lever of
     the contact point about the scope reference point, and the relative velocity (tissue minus scope) of the
     unconstrained step, the normal row also carrying gap/dt. W = dt (G A^-1 G^T + G_s M_s^-1 G_s^T) with A^-1
-    read from the precomputed compliance C of the contact nodes (``local`` maps node -> block of C). ``slot``
+    read from the precomputed compliance rows C = A^-1[contact DOFs, all DOFs] (3nc x 3N; ``local`` maps a node to
+    its block of rows; A^-1 is symmetric, so C[local j, node i] is the (i, j) block). ``slot``
     is a scratch array (N,) of -1, restored on return.
     """
     k = cnodes.shape[0]
@@ -362,13 +363,13 @@ def assemble_contact(cnodes, cw, cpoint, ct, cgap, centre, axis, radius, local, 
             w = cw[i, m]
             if w == 0.0:
                 continue
-            base = 3 * local[cnodes[i, m]]
-            for r in range(3):
-                for s in range(ns):
-                    cb = 3 * local[nodes[s]]
-                    P[r, 3 * s] += w * C[base + r, cb]
-                    P[r, 3 * s + 1] += w * C[base + r, cb + 1]
-                    P[r, 3 * s + 2] += w * C[base + r, cb + 2]
+            base = 3 * cnodes[i, m]
+            for s in range(ns):
+                cb = 3 * local[nodes[s]]
+                for c in range(3):  # C[cb + c, base : base + 3] is contiguous
+                    P[0, 3 * s + c] += w * C[cb + c, base]
+                    P[1, 3 * s + c] += w * C[cb + c, base + 1]
+                    P[2, 3 * s + c] += w * C[cb + c, base + 2]
         for a in range(3):
             row = 3 * i + a
             e0, e1, e2 = frames[i, a, 0], frames[i, a, 1], frames[i, a, 2]
@@ -520,3 +521,18 @@ def scatter_forces(nodes, weights, forces, frames, out):
                 out[n, 0] += w * fx
                 out[n, 1] += w * fy
                 out[n, 2] += w * fz
+
+
+@njit(cache=_CACHE, fastmath=True, error_model="numpy")
+def compliance_response(C, local, f, out):
+    """out = A^-1 f for nodal forces ``f`` (N, 3) that are non-zero on contact nodes only: the sum of the rows of
+    C = A^-1[contact DOFs, :] (A^-1 symmetric) weighted by the force components (out (3N,), zeroed first)."""
+    out[:] = 0.0
+    n3 = out.shape[0]
+    for node in range(f.shape[0]):
+        for b in range(3):
+            fb = f[node, b]
+            if fb != 0.0:
+                row = 3 * local[node] + b
+                for k in range(n3):
+                    out[k] += fb * C[row, k]

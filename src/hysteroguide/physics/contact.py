@@ -118,7 +118,11 @@ class ScopeContact:
         self.contact_nodes = np.unique(self.vertex_nodes)
         self._local = np.full(len(fem.rest), -1, dtype=np.int64)
         self._local[self.contact_nodes] = np.arange(len(self.contact_nodes))
-        self.compliance = fem.compliance(self.contact_nodes)  # (3nc, 3nc)
+        # A^-1 rows of the contact nodes (3nc x 3N, ~37 MB at paper scale): the Delassus operator reads its
+        # contact blocks, and the tissue's response to contact forces is a product with it instead of a second
+        # sparse back-substitution per step (issue 16: 2.3 -> ~0.3 ms)
+        self.compliance = fem.compliance_rows(self.contact_nodes)
+        self._response = np.zeros(3 * len(fem.rest))
         nf = s.n_features
         self._warm = np.zeros((nf, 3))
         self._warm_ids = np.zeros(0, dtype=np.int64)
@@ -242,3 +246,8 @@ class ScopeContact:
         if len(sol.features):
             ck.scatter_forces(sol.nodes, sol.weights, sol.forces, sol.frames, f)
         return f
+
+    def tissue_response(self, sol: ContactSolution) -> np.ndarray:
+        """A^-1 (contact forces on the tissue nodes), (N, 3): the tissue's velocity change per unit dt."""
+        ck.compliance_response(self.compliance, self._local, self.nodal_forces(sol), self._response)
+        return self._response.reshape(-1, 3).copy()

@@ -185,14 +185,14 @@ class CorotationalFEM:
         rhs = self.mass[:, None] * self.v + self.dt * f_el
         return self.solve(rhs)
 
-    def compliance(self, nodes: np.ndarray) -> np.ndarray:
-        """Dense A^-1 restricted to the given nodes (3n x 3n, node-blocked); anchored nodes give zeros."""
+    def compliance_rows(self, nodes: np.ndarray) -> np.ndarray:
+        """Dense A^-1[DOFs of ``nodes``, all DOFs] (3n x 3N, node-blocked rows); anchored nodes give zeros. A^-1
+        is symmetric, so these rows are also its columns: the response of every DOF to a force on ``nodes``."""
         n3 = 3 * len(self.rest)
         cols = (3 * nodes[:, None] + np.arange(3)).ravel()
         rhs = np.zeros((n3, len(cols)))
         rhs[cols, np.arange(len(cols))] = 1.0
-        full = self.solve(rhs)
-        return np.ascontiguousarray(full[cols])
+        return np.ascontiguousarray(self.solve(rhs).T)
 
     def advance(self, v_new: np.ndarray) -> None:
         self.v = v_new

@@ -93,7 +93,7 @@ class FemTissueSim:
         if not len(sol.features):
             return v_tissue, v_scope, w_scope
         dt, body = self.dt, self.body
-        return (v_tissue + dt * self.fem.solve(self.contact.nodal_forces(sol)),
+        return (v_tissue + dt * self.contact.tissue_response(sol),
                 v_scope + dt * sol.force_on_scope() / body.mass_eff,
                 w_scope + dt * sol.torque_on_scope() / body.inertia_eff)
 
