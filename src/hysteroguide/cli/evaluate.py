@@ -17,11 +17,33 @@ def play(
     episodes: Annotated[int, typer.Option(help="Episodes to run.")] = 10,
     seed: Annotated[int, typer.Option(help="Evaluation seed (episode starts).")] = 0,
     json_path: Annotated[Path | None, typer.Option("--json", help="Write the summary here.")] = None,
+    video: Annotated[Path | None, typer.Option(help="Write the first episode's endoscope view beside its force "
+                                                    "trace here (.gif, or .mp4 with ffmpeg).")] = None,
     anatomy: AnatomyOpt = None,
     set_: SetOpt = None,
 ) -> None:
     """Run a trained policy deterministically; print its success rate and the paper's four metrics."""
-    ev = _run_policy(policy, episodes, seed, anatomy, set_)
+    recorders = []
+    if video is not None:
+        from ..envs.frames import EndoscopeRecorder
+        from ..report.video import video_path_problem
+
+        problem = video_path_problem(video)
+        if problem is not None:
+            fail(problem)
+
+        def record_first_episode(env):
+            _check_camera(env)
+            recorders.append(EndoscopeRecorder(env, episodes=1))
+            return recorders[-1]
+
+    ev = _run_policy(policy, episodes, seed, anatomy, set_, wrap=record_first_episode if video else None)
+    if video is not None:
+        from ..report.video import write_endoscope_video
+
+        rec = recorders[0]
+        write_endoscope_video(video, rec.frames, rec.times_s, ev.outcomes[0].trajectory)
+        console.print(f"wrote the first episode's endoscope view ({len(rec.frames)} frames) to {video}")
     summary = ev.summary()
     _print_attempts(f"Policy {policy}: median ± SD over {episodes} episodes", summary)
     if json_path is not None:
@@ -89,8 +111,20 @@ def _load_policy_env(policy: Path, params: AnatomyParams | None):
     return pol, env
 
 
-def _run_policy(policy: Path, episodes: int, seed: int, anatomy: Path | None, set_: list[str] | None):
-    """Load ``policy`` (and its env, or the given anatomy) and run it deterministically with a progress bar."""
+def _check_camera(env) -> None:
+    """A one-line error (exit 2) before any episode runs when the endoscope camera cannot work here."""
+    from ..render import RenderUnavailable
+
+    try:
+        env.unwrapped.endoscope_frame()
+    except RenderUnavailable as exc:
+        fail(f"--video: {exc}")
+
+
+def _run_policy(policy: Path, episodes: int, seed: int, anatomy: Path | None, set_: list[str] | None, *,
+                wrap=None):
+    """Load ``policy`` (and its env, or the given anatomy) and run it deterministically with a progress bar;
+    ``wrap(env)`` may wrap the env first."""
     import torch
 
     from ..evaluation import evaluate_policy
@@ -100,6 +134,8 @@ def _run_policy(policy: Path, episodes: int, seed: int, anatomy: Path | None, se
         fail(f"--episodes {episodes} must be in [1, 10000]")
     params = load_params(anatomy, set_) if (anatomy is not None or set_) else None
     pol, env = _load_policy_env(policy, params)
+    if wrap is not None:
+        env = wrap(env)
     with progress_bar() as bar:
         task = bar.add_task("episodes", total=episodes)
         return evaluate_policy(pol, env, episodes, seed=seed,

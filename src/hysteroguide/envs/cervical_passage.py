@@ -16,6 +16,7 @@ from ..anatomy import Anatomy, AnatomyParams, build_anatomy
 from ..physics import PHYSICS_DT_S, ScopePose, ScriptedInsertion, SimulationUnstable, TissueSim, tip_reached_cavity
 from ..trajectory import FAILURE_OUTCOMES, Trajectory, TrajectoryBuilder
 from .config import AnatomyRandomization, EnvConfig, RewardWeights
+from .observations import OBSERVATION_MODES, EndoscopeView, user_observation, user_observation_space
 
 CM = 1e-2
 OBS_POSITION_LIMIT_CM = 30.0
@@ -58,7 +59,7 @@ class CervicalPassageEnv(gym.Env):
     scope is not controlled.
 
     ## Observation space
-    ``Box((12,), float32)``, the paper's state, clipped to the bounds:
+    ``observation_mode="paper"`` (the default): ``Box((12,), float32)``, the paper's state, clipped to the bounds:
 
     | index | observation | unit / frame |
     |---|---|---|
@@ -66,6 +67,11 @@ class CervicalPassageEnv(gym.Env):
     | 3-5 | scope orientation as Euler angles (roll, pitch, yaw); roll is always 0 | rad |
     | 6-8 | target vector: next checkpoint minus tip | cm, world frame (zero once all are reached) |
     | 9-11 | force of the tissue on the scope at the last physics step | N, world frame |
+
+    ``observation_mode="user"`` (``hysteroguide/CervicalPassageUser-v0``): what a person has, and no checkpoint
+    or target vector: ``Dict(image, pose, force)``, the endoscope image from the tip (RGB uint8 or depth, 64-128
+    px, ``EnvConfig.camera_*``), the pose (indices 0-5 above) and the force (9-11); see
+    :mod:`hysteroguide.envs.observations`. It needs moderngl and EGL (the ``render`` extra).
 
     ## Rewards
     ``r = reward_checkpoint + reward_force + reward_time + reward_distance`` (the paper's r = r_c - r_F - r_t -
@@ -109,17 +115,20 @@ class CervicalPassageEnv(gym.Env):
     ``anatomy`` (:class:`AnatomyParams`, default the sourced defaults), ``config`` (:class:`EnvConfig`),
     ``reward_weights`` (:class:`RewardWeights`), ``randomization`` (:class:`AnatomyRandomization`, off by default:
     a new anatomy per reset drawn from ``np_random``; meshing a new anatomy takes seconds), ``backend``
-    (``"fem"`` or ``"mujoco"``), ``render_mode`` (``None`` or ``"rgb_array"``: a mid-sagittal view).
+    (``"fem"`` or ``"mujoco"``), ``render_mode`` (``None``, ``"rgb_array"``: a mid-sagittal view, or
+    ``"endoscope"``: the endoscope image, ``(H, W, 3)`` uint8 with H = W = ``EnvConfig.camera_resolution_px``,
+    :mod:`hysteroguide.render`), ``observation_mode`` (``"paper"`` or ``"user"``).
 
     ## Version history
     - v0: first release (paper state, action and reward); solid tissue (contact against vertices, edges and
       faces of the lumen and the outer surface), tissue failure outcomes and in-order checkpoints added in place
       (issue 18: before, the scope could pass through walls); the viscoelastic tissue and mu = 0.08 made the
       defaults in place (issue 12; ``EnvConfig(tissue="elastic")`` and ``AnatomyParams(friction_coefficient=0.05)``
-      give the dynamics before it).
+      give the dynamics before it); ``render_mode="endoscope"`` and ``observation_mode="user"`` added (issue 15;
+      the paper observation unchanged).
     """
 
-    metadata = {"render_modes": ["rgb_array"], "render_fps": 30}
+    metadata = {"render_modes": ["rgb_array", "endoscope"], "render_fps": 30}
 
     def __init__(
         self,
@@ -130,11 +139,14 @@ class CervicalPassageEnv(gym.Env):
         randomization: AnatomyRandomization | None = None,
         backend: str = "fem",
         render_mode: str | None = None,
+        observation_mode: str = "paper",
     ) -> None:
         if backend not in ("fem", "mujoco"):
             raise ValueError(f"backend={backend!r} must be 'fem' or 'mujoco'")
-        if render_mode not in (None, "rgb_array"):
-            raise ValueError(f"render_mode={render_mode!r} must be None or 'rgb_array'")
+        if render_mode not in (None, *self.metadata["render_modes"]):
+            raise ValueError(f"render_mode={render_mode!r} must be None, 'rgb_array' or 'endoscope'")
+        if observation_mode not in OBSERVATION_MODES:
+            raise ValueError(f"observation_mode={observation_mode!r} must be 'paper' or 'user'")
         if anatomy is not None and not isinstance(anatomy, AnatomyParams):
             raise TypeError(f"anatomy must be AnatomyParams, got {type(anatomy).__name__}")
         self.base_anatomy = anatomy or AnatomyParams()
@@ -143,13 +155,18 @@ class CervicalPassageEnv(gym.Env):
         self.randomization = randomization or AnatomyRandomization()
         self.backend = backend
         self.render_mode = render_mode
+        self.observation_mode = observation_mode
         self.dt = PHYSICS_DT_S * self.config.frame_skip
         self._step_translation_m = self.config.max_translation_mm_s * 1e-3 * self.dt
         self._step_rotation_rad = math.radians(self.config.max_rotation_deg_s) * self.dt
         self.action_space = spaces.Box(-1.0, 1.0, shape=(5,), dtype=np.float32)
         lim = np.array([OBS_POSITION_LIMIT_CM] * 3 + [math.pi] * 3 + [OBS_POSITION_LIMIT_CM] * 3
                        + [OBS_FORCE_LIMIT_N] * 3, dtype=np.float32)
-        self.observation_space = spaces.Box(-lim, lim, dtype=np.float32)
+        self._paper_space = spaces.Box(-lim, lim, dtype=np.float32)
+        self.observation_space = self._paper_space if observation_mode == "paper" else \
+            user_observation_space(self.config, OBS_POSITION_LIMIT_CM, OBS_FORCE_LIMIT_N)
+        self._views = {"render": EndoscopeView(self.config.camera_spec()),
+                       "observation": EndoscopeView(self.config.camera_spec(observation=True))}
         self._sims: OrderedDict[tuple[AnatomyParams, str], TissueSim] = OrderedDict()
         self.tissue_set = "central" if self.config.tissue_set == "random" else self.config.tissue_set
         self.sim = self._sim_for(self.base_anatomy, self.tissue_set)
@@ -309,15 +326,18 @@ class CervicalPassageEnv(gym.Env):
         tip = self.sim.scope_pose().tip_position
         return float(np.linalg.norm(self.anatomy.checkpoints[self._checkpoint_index] - tip))
 
-    def _observation(self) -> np.ndarray:
+    def _observation(self) -> np.ndarray | dict[str, np.ndarray]:
         pose = self.sim.scope_pose()
         pitch, yaw = angles_from_axis(pose.axis)
+        if self.observation_mode == "user":
+            return user_observation(self.observation_space, self._views["observation"].frame(self.anatomy, self.sim),
+                                    pose.tip_position - self.anatomy.external_os, pitch, yaw, self._last_force)
         if self._checkpoint_index < len(self.anatomy.checkpoints):
             target = self.anatomy.checkpoints[self._checkpoint_index] - pose.tip_position
         else:
             target = np.zeros(3)
         obs = np.concatenate([pose.tip_position / CM, [0.0, pitch, yaw], target / CM, self._last_force])
-        return np.clip(obs, self.observation_space.low, self.observation_space.high).astype(np.float32)
+        return np.clip(obs, self._paper_space.low, self._paper_space.high).astype(np.float32)
 
     def _info(self, terms: dict[str, float]) -> dict[str, Any]:
         return {
@@ -354,9 +374,21 @@ class CervicalPassageEnv(gym.Env):
         return self._builder.build()
 
     def render(self):
+        if self.render_mode == "endoscope":
+            return self.endoscope_frame().rgb
         if self.render_mode != "rgb_array":
             return None
         from .render import render_scene
 
         return render_scene(self.anatomy, self.sim.node_positions(), self.sim.scope_pose(),
                             self.sim.scope.radius_m, self._checkpoint_index)
+
+    def endoscope_frame(self):
+        """The endoscope view of the current state at ``EnvConfig.camera_resolution_px``: a
+        :class:`~hysteroguide.render.Frame` (RGB, metric depth), whatever the render mode."""
+        return self._views["render"].frame(self.anatomy, self.sim)
+
+    def close(self) -> None:
+        for view in self._views.values():
+            view.close()
+        super().close()

@@ -8,6 +8,7 @@ from dataclasses import dataclass, field, fields
 from typing import Any
 
 from ..anatomy import AnatomyError, AnatomyParams
+from ..render.optics import DEFAULT_FOV_DEG, DEFAULT_OPTICS_DEG, RESOLUTION_RANGE_PX, CameraSpec
 
 
 @dataclass(frozen=True)
@@ -61,7 +62,8 @@ class AnatomyRandomization:
 
 @dataclass(frozen=True)
 class EnvConfig:
-    """Control, episode and safety settings of :class:`~hysteroguide.envs.CervicalPassageEnv`."""
+    """Control, episode and safety settings of :class:`~hysteroguide.envs.CervicalPassageEnv`, and its endoscope
+    camera's."""
 
     frame_skip: int = 5  # physics steps (1/150 s) per action: the policy acts at 30 Hz
     max_episode_time_s: float = 20.0  # the paper's episode limit
@@ -78,6 +80,14 @@ class EnvConfig:
     # "elastic" (linear elastic with Rayleigh damping, the model before issue 12, kept for comparison)
     tissue_set: str = "central"  # Prony set of the viscoelastic tissue: low / central / high, or "random": one of
     # the three drawn per reset from the env's np_random (tissue-viscoelasticity.md §4.1 domain randomisation)
+    # --- the endoscope camera (issue 15; render/optics.py has the sources). What render_mode="endoscope" and the
+    # "user" observation see; they change neither the physics, the reward nor the paper observation, so these
+    # CAMERA_FIELDS stay out of key_dict(), which the cache keys of the expert cohort and the default policy hash
+    camera_resolution_px: int = 128  # render_mode="endoscope": square images of 64-256 px
+    camera_observation_px: int = 64  # the "user" observation's image: 64-128 px
+    camera_fov_deg: float = DEFAULT_FOV_DEG  # full angle across the image: 80° (a 30° rigid-endoscope design) [S/E]
+    camera_optics_deg: float = DEFAULT_OPTICS_DEG  # fore-oblique angle: office optics are 30° (0: straight) [S]
+    camera_image: str = "rgb"  # the "user" observation's image: "rgb" (uint8) or "depth" (metres, float32)
 
     def __post_init__(self) -> None:
         from ..physics.tissue import PRONY_SETS, TISSUE_MODELS
@@ -89,8 +99,19 @@ class EnvConfig:
         if self.tissue_set not in (*PRONY_SETS, "random"):
             raise ValueError(f"EnvConfig.tissue_set={self.tissue_set!r} must be one of {', '.join(PRONY_SETS)} "
                              "or random")
+        if self.camera_image not in CAMERA_IMAGES:
+            raise ValueError(f"EnvConfig.camera_image={self.camera_image!r} must be one of {', '.join(CAMERA_IMAGES)}")
+        for name, (lo, hi) in (("camera_resolution_px", RESOLUTION_RANGE_PX),
+                               ("camera_observation_px", OBSERVATION_RANGE_PX)):
+            v = getattr(self, name)
+            if isinstance(v, bool) or not isinstance(v, int) or not lo <= v <= hi:
+                raise ValueError(f"EnvConfig.{name}={v!r} must be an integer in [{lo}, {hi}]")
+        try:
+            self.camera_spec()
+        except ValueError as exc:
+            raise ValueError(f"EnvConfig: {exc} (camera_fov_deg / camera_optics_deg)") from None
         for f in fields(self):
-            if f.name in ("tissue", "tissue_set"):
+            if f.name in ("tissue", "tissue_set", "camera_image"):
                 continue
             v = getattr(self, f.name)
             if not math.isfinite(v) or v < 0:
@@ -101,3 +122,20 @@ class EnvConfig:
 
     def to_dict(self) -> dict[str, Any]:
         return dataclasses.asdict(self)
+
+    def key_dict(self) -> dict[str, Any]:
+        """:meth:`to_dict` without the camera's fields: what changes an episode's physics, reward and paper
+        observation, hashed into cache keys (adding the camera left the keys of existing caches unchanged)."""
+        return {k: v for k, v in self.to_dict().items() if k not in CAMERA_FIELDS}
+
+    def camera_spec(self, observation: bool = False) -> CameraSpec:
+        """The :class:`~hysteroguide.render.CameraSpec` of the endoscope view (``observation``: the user
+        observation's image size)."""
+        px = self.camera_observation_px if observation else self.camera_resolution_px
+        return CameraSpec(resolution_px=px, fov_deg=self.camera_fov_deg, optics_deg=self.camera_optics_deg)
+
+
+CAMERA_FIELDS = ("camera_resolution_px", "camera_observation_px", "camera_fov_deg", "camera_optics_deg",
+                 "camera_image")
+CAMERA_IMAGES = ("rgb", "depth")
+OBSERVATION_RANGE_PX = (64, 128)  # the user observation's image (issue 15)

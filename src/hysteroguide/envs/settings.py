@@ -15,7 +15,8 @@ from .._io import json_default
 
 
 def env_settings(env: gym.Env) -> dict[str, Any]:
-    """Anatomy, config, reward weights, randomisation and backend of a (wrapped) cervical-passage env."""
+    """Anatomy, config, reward weights, randomisation, backend (and a non-paper observation mode) of a (wrapped)
+    cervical-passage env."""
     u = env.unwrapped
     out: dict[str, Any] = {"env_class": f"{type(u).__module__}.{type(u).__qualname__}"}
     for key, attr in (("anatomy", "base_anatomy"), ("env_config", "config"), ("reward_weights", "weights"),
@@ -27,11 +28,14 @@ def env_settings(env: gym.Env) -> dict[str, Any]:
         out[key] = d.get("ranges", {}) if key == "randomization" else d
     if isinstance(getattr(u, "backend", None), str):
         out["backend"] = u.backend
+    if getattr(u, "observation_mode", "paper") != "paper":  # absent for the paper state (settings as before)
+        out["observation_mode"] = u.observation_mode
     return json.loads(json.dumps(out, default=json_default))
 
 
 def env_from_settings(settings: dict[str, Any], **overrides: Any):
-    """A :class:`CervicalPassageEnv` with the stored anatomy, config, reward weights, randomisation, backend."""
+    """A :class:`CervicalPassageEnv` with the stored anatomy, config, reward weights, randomisation, backend and
+    observation mode."""
     from ..anatomy import AnatomyParams
     from .cervical_passage import CervicalPassageEnv
     from .config import AnatomyRandomization, EnvConfig, RewardWeights
@@ -49,5 +53,7 @@ def env_from_settings(settings: dict[str, Any], **overrides: Any):
         kwargs["randomization"] = AnatomyRandomization({k: tuple(v) for k, v in s["randomization"].items()})
     if "backend" in s:
         kwargs["backend"] = s["backend"]
+    if "observation_mode" in s:
+        kwargs["observation_mode"] = s["observation_mode"]
     kwargs.update(overrides)
     return CervicalPassageEnv(**kwargs)

@@ -56,7 +56,7 @@ def default_policy_path(anatomy: AnatomyParams | None = None, seed: int = 0) -> 
     key = hashlib.sha256(json.dumps({
         "anatomy": params.to_dict(), "seed": seed, "v": __version__, "format": POLICY_CACHE_FORMAT,
         "demos": default_demos_root(params).name, "config": config_to_dict(_training_config(seed)),
-        "env": EnvConfig().to_dict(),
+        "env": EnvConfig().key_dict(),  # the camera fields stay out: they change no physics (issue 15)
     }, sort_keys=True, default=str).encode()).hexdigest()[:16]
     return cache_dir() / "policies" / f"{DEFAULT_PRESET}-{key}" / POLICY_FILE
 

@@ -102,7 +102,7 @@ def default_demos(anatomy: AnatomyParams | None = None, *, seed: int = 0, worker
 def default_demos_root(anatomy: AnatomyParams, seed: int = 0) -> Path:
     """The cache folder of :func:`default_demos` for this anatomy and cohort seed."""
     key = hashlib.sha256(json.dumps({"anatomy": anatomy.to_dict(), "seed": seed, "v": __version__,
-                                     "format": COHORT_CACHE_FORMAT, "env": expert_config().to_dict(),
+                                     "format": COHORT_CACHE_FORMAT, "env": expert_config().key_dict(),  # no camera
                                      "experts": [dataclasses.asdict(e) for e in EXPERTS],
                                      "tissue": repr(TissueModel.named(expert_config().tissue))},
                                     sort_keys=True).encode()).hexdigest()[:16]
