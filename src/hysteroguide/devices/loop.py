@@ -60,7 +60,7 @@ class BridgeConfig:
     engage_s: float = 0.5  # force ramp after a (re)connection, no kick on the hand [E]
     extrapolate_max_s: float = 2.0 / 150.0  # extrapolate the scope at most two physics steps [E]
     flood_rate_hz: float = 4000.0  # token bucket: sustained datagrams/s accepted (4x a 1 kHz device) [E]
-    flood_burst: int = 64  # ...and the burst above it [E]
+    flood_burst: int = 256  # ...and the burst above it: a bridge starved for 0.25 s drains its backlog [E]
     motion_scale: float = 1.0  # hand motion -> scope motion [E]
     workspace_radius_m: float = 0.1  # omega.7 translation workspace ~ 160 x 110 mm, datasheet [V]
     max_command_speed_m_s: float = 0.06  # the scope follows the hand at most this fast: 2x the env's action
