@@ -26,6 +26,7 @@ for _var in ("OMP_NUM_THREADS", "OPENBLAS_NUM_THREADS", "MKL_NUM_THREADS", "NUMB
 from hysteroguide._io import write_json  # noqa: E402
 from hysteroguide.anatomy import AnatomyParams  # noqa: E402
 from hysteroguide.devices import BridgeConfig, HapticBridge, SimulatedDevice  # noqa: E402
+from hysteroguide.devices.bridge import request_realtime  # noqa: E402
 from hysteroguide.devices.simulated import scripted_motion, trajectory_motion  # noqa: E402
 from hysteroguide.physics import ScopePose  # noqa: E402
 
@@ -35,8 +36,12 @@ GOALS = {"rate_hz": 1000.0, "jitter_p99_ms": 1.0, "latency_p95_ms": 2.0, "realti
 SMALL = AnatomyParams(target_tetrahedra=500, target_collision_triangles=1500, target_visual_faces=4000)
 
 
-def _bridge_main(params: AnatomyParams, tissue: str, seconds: float, ready, results) -> None:
+def _bridge_main(params: AnatomyParams, tissue: str, seconds: float, realtime: bool, ready, results) -> None:
     bridge = HapticBridge(params, port=0, tissue=tissue, config=BridgeConfig()).start()
+    if realtime:  # after start(): the physics process it spawned stays an ordinary process
+        why = request_realtime()
+        if why:
+            print(f"bridge: {why}")
     ready.put(bridge.port)
     try:
         results.put(bridge.serve(seconds))
@@ -79,6 +84,9 @@ def main() -> None:
     ap.add_argument("--seconds", type=float, default=60.0, help="duration of the device's run (default 60)")
     ap.add_argument("--motion", choices=("expert", "scripted"), default="expert")
     ap.add_argument("--tissue", choices=("viscoelastic", "elastic"), default="viscoelastic")
+    ap.add_argument("--realtime", action="store_true",
+                    help="run the bridge's force loop and the device under SCHED_FIFO (needs root or an rtprio "
+                         "limit), as a device's servo loop runs")
     ap.add_argument("--small", action="store_true",
                     help="the test-size mesh (~500 tetrahedra), whose physics keeps real time here: the loop's own "
                          "figures apart from the physics' speed")
@@ -97,20 +105,25 @@ def main() -> None:
     motion, motion_name = _motion(args.motion, anatomy)
     ctx = mp.get_context("spawn")
     ready, results = ctx.Queue(), ctx.Queue()
-    bridge = ctx.Process(target=_bridge_main, args=(params, args.tissue, args.seconds + 3.0, ready, results))
+    bridge = ctx.Process(target=_bridge_main,
+                         args=(params, args.tissue, args.seconds + 3.0, args.realtime, ready, results))
     bridge.start()
     port = ready.get(timeout=600)
     time.sleep(0.5)
     console.print(f"bridge on 127.0.0.1:{port}; device: {motion_name}, {args.seconds:g} s at 1 kHz")
     device = SimulatedDevice(DeviceMapping.for_anatomy(anatomy), motion)
-    record = device.run(("127.0.0.1", port), args.seconds, listen_after_s=0.2)
+    poses = device.sample(args.seconds)  # before the real-time part: the hand's path read in advance
+    if args.realtime and (why := request_realtime()):
+        console.print(f"device: {why}")
+    record = device.run(("127.0.0.1", port), args.seconds, listen_after_s=0.2, poses=poses)
     bridge_stats = results.get(timeout=60)
     bridge.join(timeout=10)
     stats = record.stats()
     stats["dropped"] = (stats["dropped"] or 0) + bridge_stats["dropped"]
     out = {"benchmark": "haptic", "machine": f"{platform.machine()}, {os.cpu_count()} cores",
            "date": time.strftime("%Y-%m-%d"), "seconds": args.seconds, "motion": motion_name,
-           "tissue": args.tissue, "mesh": "small (~500 tetrahedra)" if args.small else "default (paper scale)",
+           "tissue": args.tissue, "realtime_scheduling": args.realtime,
+           "mesh": "small (~500 tetrahedra)" if args.small else "default (paper scale)",
            **{k: stats[k] for k in ("rate_hz", "jitter_p99_ms", "latency_p95_ms", "dropped",
                                                            "realtime_factor")},
            "peak_force_N": stats["peak_force_N"], "device": stats, "bridge": bridge_stats, "goals": GOALS}

@@ -27,9 +27,13 @@ def haptic(
                                                                    "long, ms.")] = 50.0,
     duration_s: Annotated[float | None, typer.Option("--duration-s", help="Stop after this many seconds "
                                                                           "(default: until Ctrl-C).")] = None,
+    realtime: Annotated[bool, typer.Option("--realtime", help="Run the force loop under the real-time FIFO "
+                                                              "scheduler (needs root or an rtprio limit): "
+                                                              "sub-ms jitter on a busy machine.")] = False,
 ) -> None:
     """Serve the haptic bridge on HOST:PORT (UDP; protocol in docs/haptic-bridge.md) on the default anatomy."""
     from ..devices import BridgeConfig, BridgeError, HapticBridge
+    from ..devices.bridge import request_realtime
     from ..physics.tissue import PRONY_SETS, TISSUE_MODELS
 
     if tissue not in TISSUE_MODELS:
@@ -65,6 +69,8 @@ def haptic(
         fail(str(exc))
     except RuntimeError as exc:
         fail(f"meshing failed for these parameters: {exc}")
+    if realtime and (why := request_realtime()):  # after start(): the physics process stays an ordinary one
+        err.print(f"[bold yellow]warning:[/] {why}")
     console.print(f"hysteroguide haptic: udp://{bridge.host}:{bridge.port} ({tissue} tissue, force loop "
                   f"{rate_hz:g} Hz, max {max_force_n:g} N); Ctrl-C stops")
 

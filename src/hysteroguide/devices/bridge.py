@@ -16,6 +16,7 @@ from __future__ import annotations
 
 import math
 import multiprocessing as mp
+import os
 import queue
 import select
 import socket
@@ -37,6 +38,17 @@ _TICK_HISTORY = 1 << 17  # lateness of the last ~2 min of ticks, for the statist
 
 class BridgeError(RuntimeError):
     """The bridge could not start (port in use, physics failed to start); the message says why."""
+
+
+def request_realtime(priority: int = 10) -> str | None:
+    """Ask the OS to run the calling process's loop under the real-time FIFO scheduler (as a device's servo loop
+    is run): a 1 kHz loop then preempts ordinary work instead of waiting for its time slice. Returns None on
+    success, else why not (it needs CAP_SYS_NICE, e.g. root, or an rtprio limit in limits.conf)."""
+    try:
+        os.sched_setscheduler(0, os.SCHED_FIFO, os.sched_param(priority))
+    except (AttributeError, OSError) as exc:
+        return f"real-time scheduling refused ({getattr(exc, 'strerror', None) or exc}); running as a normal process"
+    return None
 
 
 class HapticBridge:

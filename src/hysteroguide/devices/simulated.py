@@ -102,14 +102,15 @@ class SimulatedDevice:
         return [self.mapping.to_device(self.motion(k / self.rate_hz)) for k in range(n)]
 
     def run(self, address: tuple[str, int], duration_s: float, *, listen_after_s: float = 0.0,
-            stop_sending_after_s: float | None = None) -> DeviceRecord:
+            stop_sending_after_s: float | None = None, poses: list[tuple] | None = None) -> DeviceRecord:
         """Send poses for ``duration_s`` (or until ``stop_sending_after_s``), listening ``listen_after_s``
-        longer."""
+        longer; ``poses`` is :meth:`sample`'s list when it was read in advance."""
         sock = socket.socket(socket.AF_INET, socket.SOCK_DGRAM)
         sock.bind(("127.0.0.1", 0))
         sock.setblocking(False)
         period = 1.0 / self.rate_hz
-        poses = self.sample(duration_s)  # read before the run, as a device reads its encoders: no cost in the loop
+        if poses is None:  # read before the run, as a device reads its encoders: no cost in the loop
+            poses = self.sample(duration_s)
         sent: list[float] = []
         rows: list[tuple] = []
         malformed = 0
