@@ -63,9 +63,9 @@ class BridgeConfig:
     flood_burst: int = 256  # ...and the burst above it: a bridge starved for 0.25 s drains its backlog [E]
     motion_scale: float = 1.0  # hand motion -> scope motion [E]
     workspace_radius_m: float = 0.1  # omega.7 translation workspace ~ 160 x 110 mm, datasheet [V]
-    max_command_speed_m_s: float = 0.06  # the scope follows the hand at most this fast: 2x the env's action
-    # limit (EnvConfig.max_translation_mm_s 30) [E]
-    max_command_rotation_deg_s: float = 45.0  # ...and turns at most this fast: 3x the env's 15 deg/s [E]
+    max_command_speed_m_s: float = 0.03  # the scope follows the hand at most this fast: the env's action limit
+    # (EnvConfig.max_translation_mm_s 30), which no agent or expert exceeds [E]
+    max_command_rotation_deg_s: float = 30.0  # ...and turns at most this fast: 2x the env's 15 deg/s [E]
 
     def __post_init__(self) -> None:
         for name in ("loop_rate_hz", "max_force_n", "pose_timeout_s", "physics_timeout_s", "client_timeout_s",

@@ -90,11 +90,21 @@ class DeviceRecord:
                 "peak_force_N": float(np.linalg.norm(self.force_n, axis=1).max())}
 
 
+HAND_STIFFNESS_N_M = 400.0  # a relaxed grasp yields to the rendered force: human hand/arm endpoint stiffness is
+# of the order of 10^2-10^3 N/m (Hajian & Howe 1997; Mussa-Ivaldi, Hogan & Bizzi 1985) [S, order of magnitude]
+
+
 class SimulatedDevice:
-    def __init__(self, mapping: DeviceMapping, motion: Motion, *, rate_hz: float = 1000.0) -> None:
+    """A hand replaying ``motion``; with ``hand_stiffness_n_m`` (default) the hand yields to the force it feels,
+    ``x = x_intended + F / k`` (a person pushing into a wall is pushed back; a rigid replay would ram on, which no
+    hand does); ``None`` replays the motion rigidly."""
+
+    def __init__(self, mapping: DeviceMapping, motion: Motion, *, rate_hz: float = 1000.0,
+                 hand_stiffness_n_m: float | None = HAND_STIFFNESS_N_M) -> None:
         self.mapping = mapping
         self.motion = motion
         self.rate_hz = float(rate_hz)
+        self.hand_stiffness_n_m = hand_stiffness_n_m
 
     def sample(self, duration_s: float) -> list[tuple]:
         """The handle pose (device frame) at every period of ``duration_s``."""
@@ -118,6 +128,7 @@ class SimulatedDevice:
         stop_send = t0 + (duration_s if stop_sending_after_s is None else min(stop_sending_after_s, duration_s))
         t_end = t0 + duration_s + listen_after_s
         next_send, seq = t0, 0
+        give = np.zeros(3)  # the hand's displacement by the force it feels (device frame)
         try:
             while True:
                 now = time.monotonic()
@@ -126,7 +137,7 @@ class SimulatedDevice:
                 if now >= next_send and now < stop_send:
                     p, q = poses[min(int((now - t0) * self.rate_hz), len(poses) - 1)]
                     try:
-                        sock.sendto(encode_pose(seq, now, p, q), address)
+                        sock.sendto(encode_pose(seq, now, p + give, q), address)
                     except OSError:
                         pass
                     sent.append(now)
@@ -153,6 +164,8 @@ class SimulatedDevice:
                         malformed += 1
                         continue
                     rows.append((t_rx, f.seq, f.ack_seq, f.t_device_s, *f.force_n, f.flags, f.physics_time_s))
+                    if self.hand_stiffness_n_m:
+                        give = np.asarray(f.force_n) / self.hand_stiffness_n_m
         finally:
             sock.close()
         cpu = (time.process_time() - cpu0) / max(time.monotonic() - t0, 1e-9)
