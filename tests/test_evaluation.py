@@ -61,12 +61,32 @@ def test_wins_are_counted_on_medians():
     assert res["agent"]["success_rate"] == 0.0 and res["comparison"]["execution_time_s"]["better"] == "tie"
 
 
+PUBLISH_CALLS: list[tuple] = []
+
+
 @pytest.fixture(scope="module")
 def reproduced(tmp_path_factory, small_params):
+    from hysteroguide.evaluation import defaults
+
+    real = defaults.publish_default_policy
+
+    def spy(*args, **kwargs):
+        PUBLISH_CALLS.append(args)
+        return real(*args, **kwargs)
+
     out = tmp_path_factory.mktemp("repro") / "tiny"
-    res = runner.invoke(app, ["reproduce", "--preset", "tiny", "--out", str(out), *SMALL])
+    with pytest.MonkeyPatch.context() as mp:
+        mp.setattr(defaults, "publish_default_policy", spy)
+        res = runner.invoke(app, ["reproduce", "--preset", "tiny", "--out", str(out), *SMALL])
     assert res.exit_code == 0, res.output
     return out
+
+
+def test_reproduce_from_the_cli_offers_its_agent_to_the_trainer_cache(reproduced, small_params):
+    """The CLI passes the anatomy; the pipeline still offers its run as the default agent (the tiny preset is not
+    that run, so nothing is cached)."""
+    assert len(PUBLISH_CALLS) == 1 and PUBLISH_CALLS[0][4] == small_params
+    assert json.loads((reproduced / "results.json").read_text())["default_agent"] is None
 
 
 def test_reproduce_writes_results_and_a_self_contained_report(reproduced):

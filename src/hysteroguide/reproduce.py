@@ -46,8 +46,8 @@ class ReproducePreset:
 
 REPRODUCE_PRESETS = {
     "quick": ReproducePreset("quick", "fast", description="fast preset (modern SAC, at most 100 episodes), 50 "
-                                                          "evaluation episodes: about 33 min on 2 cores, 22 with "
-                                                          "the cohort cached"),
+                                                          "evaluation episodes: 35-90 min on 2 cores with the "
+                                                          "cohort cached (measured), plus the cohort once"),
     "paper": ReproducePreset("paper", "paper", description="the paper's learning process (1000 episodes): hours"),
     "tiny": ReproducePreset("tiny", "fast", {"schedule.episodes": 2, "schedule.pretrain_updates": 20,
                                              "schedule.learning_starts": 32, "sac.batch_size": 32,
@@ -119,10 +119,12 @@ def reproduce(out: str | Path, preset: str = "quick", *, anatomy: AnatomyParams 
 
     result = Trainer(cfg, out / "train", env, demos=demos.transitions(), on_episode=on_episode).run()
     timings["training_s"] = time.perf_counter() - t0
-    if anatomy is None:  # the quick preset's run is the web trainer's default agent: cache it for the trainer too
-        from .evaluation.defaults import publish_default_policy
+    # the quick preset's run on the default cohort is the web trainer's default agent for this anatomy: cache it for
+    # the trainer too (publish_default_policy leaves any other run alone). The CLI always passes the anatomy, so
+    # this must not depend on ``anatomy`` being None (it did, and `make demo` never published: found 2026-12-18).
+    from .evaluation.defaults import publish_default_policy
 
-        publish_default_policy(out / "train", cfg, demos_root, result, params, seed)
+    published = publish_default_policy(out / "train", cfg, demos_root, result, params, seed)
 
     # 3. evaluation (deterministic policy, episodes seeded apart from training)
     t0 = time.perf_counter()
@@ -161,7 +163,7 @@ def reproduce(out: str | Path, preset: str = "quick", *, anatomy: AnatomyParams 
         "anatomy": dataclasses.asdict(params), "demos": str(demos_root), "training": {
             "episodes": result.episodes, "env_steps": result.env_steps, "updates": result.updates,
             "success_rate_last_20": result.success_rate_last},
-        "timings": timings,
+        "timings": timings, "default_agent": str(published) if published is not None else None,
     })
     write_json(out / "results.json", results)
     info = {"preset": f"{preset} (agent: {cfg.preset} preset, {result.episodes} training episodes)",

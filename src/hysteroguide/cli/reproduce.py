@@ -12,7 +12,7 @@ from ._common import AnatomyOpt, OutOpt, SetOpt, build, console, fail, load_para
 
 def reproduce(
     out: OutOpt,
-    preset: Annotated[str, typer.Option(help="quick (fast agent, ~33 min), paper (the paper's 1000 episodes, "
+    preset: Annotated[str, typer.Option(help="quick (fast agent, 35-90 min), paper (the paper's 1000 episodes, "
                                              "hours) or tiny (a smoke test).")] = "quick",
     seed: Annotated[int, typer.Option(help="Training and evaluation seed.")] = 0,
     anatomy: AnatomyOpt = None,
