@@ -146,6 +146,8 @@ def test_sham_cues_carry_no_information_about_the_state(small_anatomy):
     assert a._sham["zones"] != list(zones)
     assert a._sham == b._sham
     assert a._sham["rate_hz"] == pytest.approx(3 / source.duration_s)
+    assert [a.sham_zone(k) for k in range(len(zones))] == a._sham["zones"]
+    assert {a.sham_zone(len(zones) + k) for k in range(200)} == {"green"}  # used up: no more light, not a cycle
 
 
 def _dummy_instructor(anatomy):

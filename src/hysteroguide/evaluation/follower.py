@@ -39,7 +39,7 @@ the env action's translation increments.
 
 - ``sham``: arrows at random times (a Poisson process at the rate of the real arrow episodes of the paired
   no-cue trial) pointing in random directions (uniform on the sphere in the scope frame), and the force light
-  replaying the paired no-cue trial's zone sequence shuffled in 1 s blocks; no messages.
+  replaying the paired no-cue trial's zone sequence shuffled in 1 s blocks, green after it ends; no messages.
 - ``oracle``: no cue episodes: every step the agent's deterministic action on the observation one latency ago
   (one lognormal draw per trial) blended with the novice's, a = (1−g)·a_novice + g·a_agent (all five
   components). Compliance does not apply (it is the upper bound of following). With g = 1 and zero latency it is
@@ -209,6 +209,15 @@ class CueFollower:
         rate = len(source.arrow_onsets_s) / source.duration_s if source.duration_s > 0 else 0.0
         return {"zones": shuffled, "rate_hz": rate, "next_arrow_s": self._next_poisson(0.0, rate)}
 
+    def sham_zone(self, step: int) -> str:
+        """The sham light at control step ``step``: the paired no-cue trial's zones, shuffled in blocks, then green
+        once they are used up. (It cycled them before 2026-12-18: a sham trial longer than its no-cue pair then saw
+        the amber episodes again and again, each lowering the follower's push, and both sham novices of the
+        two-novice run hit the 300 s limit, docs/instructor-study/README.md; a negative control must not show more
+        light than its pair held.)"""
+        zs = self._sham["zones"]
+        return zs[step] if 0 <= step < len(zs) else "green"
+
     def _next_poisson(self, t: float, rate: float) -> float:
         return t + float(self.rng.exponential(1.0 / rate)) if rate > 0 else math.inf
 
@@ -285,8 +294,7 @@ class CueFollower:
         zone = None
         if self.sees_light:
             if self._sham is not None:
-                zs = self._sham["zones"]  # the no-cue trial's zones, shuffled; cycled if this trial is longer
-                zone = zs[(len(self.zones) - 1) % len(zs)]
+                zone = self.sham_zone(len(self.zones) - 1)
             else:
                 zone = g.zone
             order = {"green": 0, "amber": 1, "red": 2, "stop": 3}
