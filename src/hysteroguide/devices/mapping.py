@@ -64,14 +64,6 @@ class DeviceMapping:
     def home_pose(self) -> ScopePose:
         return ScopePose.make(self.origin_m, self.frame[:, 0])
 
-    def clip(self, position_m) -> tuple[np.ndarray, bool]:
-        """The device position limited to the workspace sphere, and whether it had to be limited."""
-        p = np.asarray(position_m, dtype=float)
-        n = float(np.linalg.norm(p))
-        if n <= self.workspace_radius_m:
-            return p, False
-        return p * (self.workspace_radius_m / n), True
-
     def to_world(self, position_m, quaternion) -> ScopePose:
         """The commanded scope pose of a handle pose (device frame, clipped to the workspace). Plain float
         arithmetic: it runs for every datagram of the 1 kHz loop (numpy's per-call cost was most of its time)."""
@@ -95,7 +87,7 @@ class DeviceMapping:
         return tuple(float(v) for v in self.origin_m)
 
     def to_device(self, pose: ScopePose) -> tuple[np.ndarray, tuple[float, float, float, float]]:
-        """The handle pose that commands ``pose`` (inverse of :meth:`to_world`, inside the workspace)."""
+        """The handle pose that commands ``pose`` (inverse of :meth:`to_world` inside the workspace sphere)."""
         p = self.frame.T @ (np.asarray(pose.tip_position) - self.origin_m) / self.motion_scale
         return p, quaternion_from_axis(self.frame.T @ np.asarray(pose.axis))
 
