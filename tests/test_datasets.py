@@ -269,3 +269,40 @@ def test_swap_without_renameat2_and_recovery(recorded, tmp_path, monkeypatch):
     assert len(DemoDataset(tmp_path)) == 3  # opening for writing rolls back to the last committed dataset
     assert load_demos(tmp_path)[2].metadata == {"note": "copy"}
     assert [p.name for p in live.parent.iterdir() if p.is_dir()] == ["experts-v0"]
+
+
+def test_relabelled_rewards_equal_a_run_with_those_weights(recorded, small_params):
+    """Relabelling from the recorded terms gives exactly the rewards the env pays with other weights (a sweep
+    over the reward coefficients learns from relabelled demos)."""
+    import dataclasses
+
+    from hysteroguide.envs.config import RewardWeights
+
+    root, _ = recorded
+    demos = load_demos(root)
+    same = demos.transitions(reward_weights=dataclasses.asdict(RewardWeights()))
+    np.testing.assert_array_equal(same.rewards, demos.transitions().rewards)
+    w = RewardWeights(checkpoint=50.0, force=8.0, time=0.025, distance=1.6)
+    env = CervicalPassageEnv(small_params, reward_weights=w)
+    policy = CentrelinePolicy(env.anatomy)
+    rewards = []
+    obs, _ = env.reset(seed=SEEDS[0])
+    while True:
+        obs, r, terminated, truncated, _ = env.step(policy(obs))
+        rewards.append(r)
+        if terminated or truncated:
+            break
+    new = demos.transitions(reward_weights=dataclasses.asdict(w))
+    first = new.rewards[new.episode_ids == demos[0].id]
+    np.testing.assert_allclose(first, rewards, rtol=1e-12, atol=1e-12)
+    assert not np.allclose(first, same.rewards[same.episode_ids == demos[0].id])
+    with pytest.raises(DatasetError, match="weights"):
+        demos.transitions(reward_weights={"force": 1.0})
+
+
+def test_a_relative_root_works(env, tmp_path, monkeypatch):
+    """Minari mis-joined a relative data path ('demos generate --out demos' failed with a doubled path)."""
+    monkeypatch.chdir(tmp_path)
+    ds = DemoDataset.create("rel", env, algorithm_name="CentrelinePolicy")
+    run_episode(ds.recorder(env), CentrelinePolicy(env.unwrapped.anatomy), 3)
+    assert len(load_demos("rel")) == 1 and dataset_dir("rel").is_absolute()

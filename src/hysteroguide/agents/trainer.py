@@ -100,12 +100,16 @@ class Trainer:
     def __init__(self, config: TrainConfig, run_dir: str | Path, env: gym.Env, *, demos: Transitions | None = None,
                  eval_env: gym.Env | None = None, resume: bool = False,
                  on_episode: Callable[[dict[str, Any]], None] | None = None,
-                 on_pretrain: Callable[[int, int], None] | None = None, tensorboard: bool = True) -> None:
+                 on_pretrain: Callable[[int, int], None] | None = None, tensorboard: bool = True,
+                 should_stop: Callable[[], bool] | None = None) -> None:
         self.run_dir = Path(run_dir)
         self.env = env
         self.eval_env = eval_env or env  # evaluating between episodes on the training env changes nothing: every
         # training episode starts with a seeded reset
         self.on_episode, self.on_pretrain = on_episode, on_pretrain
+        # asked between episodes (e.g. a sweep's wall-clock budget): True checkpoints and ends the run there, as
+        # if its episodes were done (a budget in seconds makes the number of episodes machine-dependent)
+        self.should_stop = should_stop
         checkpoint = self._open_run_dir(resume)
         if checkpoint is not None:
             stored = config_from_dict(checkpoint["config"])
@@ -160,6 +164,9 @@ class Trainer:
                 self.elapsed_s = time.perf_counter() - t_start
                 self._checkpoint()
             while self.episode < s.episodes and not self.stopped_early:
+                if self.should_stop is not None and self.should_stop():
+                    self._checkpoint()
+                    break
                 row = self._episode()
                 self.elapsed_s = time.perf_counter() - t_start
                 row["time/elapsed_s"] = self.elapsed_s

@@ -12,7 +12,7 @@ from __future__ import annotations
 import typer
 
 from .. import __version__
-from . import anatomy, assess, demos, evaluate, haptic, instructor, reproduce, simulate, train, trainer
+from . import anatomy, assess, demos, evaluate, haptic, instructor, reproduce, simulate, sweep, train, trainer
 from ._common import console, fail, load_params
 
 app = typer.Typer(
@@ -40,6 +40,7 @@ app.command("assess")(assess.assess_cmd)
 app.add_typer(instructor.instructor_app, name="instructor")
 app.command()(trainer.trainer)
 app.command()(haptic.haptic)
+app.command()(sweep.sweep)
 
 
 def main() -> None:  # pragma: no cover - console entry point

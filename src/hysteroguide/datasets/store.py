@@ -34,7 +34,7 @@ import os
 import shutil
 import threading
 import uuid
-from collections.abc import Iterable, Iterator, Sequence
+from collections.abc import Iterable, Iterator, Mapping, Sequence
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
@@ -47,6 +47,8 @@ from .._io import json_default, write_json
 from ..envs.settings import env_settings
 from ..trajectory import Trajectory, TrajectoryError
 from .recorder import DEFAULT_INFO_KEYS, EpisodeRecorder, RecordedEpisode
+
+REWARD_TERMS = ("checkpoint", "force", "time", "distance")  # RewardWeights' fields; info keys reward_<name>
 
 try:  # POSIX advisory locks; elsewhere appends are not protected against concurrent writers
     import fcntl
@@ -153,10 +155,16 @@ class Demos(Sequence[DemoEpisode]):
     def env_settings(self) -> dict[str, Any]:
         return dict(self.metadata.get("env_settings") or {})
 
-    def transitions(self) -> Transitions:
+    def transitions(self, reward_weights: Mapping[str, float] | None = None) -> Transitions:
+        """The flattened transitions; with ``reward_weights`` (the env's ``RewardWeights`` as a mapping: checkpoint,
+        force, time, distance) the rewards are relabelled from the four recorded reward terms, scaled from the
+        weights the dataset was recorded with -- what a sweep over the reward coefficients learns from."""
         obs_shape = tuple(self.metadata.get("observation_shape", ()))
         act_shape = tuple(self.metadata.get("action_shape", ()))
         eps = self.episodes
+        rewards = [ep.rewards for ep in eps]
+        if reward_weights is not None:
+            rewards = [self._relabelled(ep, reward_weights) for ep in eps]
 
         def cat(arrays: list[np.ndarray], shape: tuple[int, ...], dtype: Any) -> np.ndarray:
             return np.concatenate(arrays) if arrays else np.zeros((0, *shape), dtype=dtype)
@@ -164,12 +172,31 @@ class Demos(Sequence[DemoEpisode]):
         return Transitions(
             observations=cat([ep.observations[:-1] for ep in eps], obs_shape, np.float32),
             actions=cat([ep.actions for ep in eps], act_shape, np.float32),
-            rewards=cat([ep.rewards for ep in eps], (), np.float64),
+            rewards=cat(rewards, (), np.float64),
             next_observations=cat([ep.observations[1:] for ep in eps], obs_shape, np.float32),
             terminations=cat([ep.terminations for ep in eps], (), bool),
             truncations=cat([ep.truncations for ep in eps], (), bool),
             episode_ids=cat([np.full(ep.n_steps, ep.id, dtype=np.int64) for ep in eps], (), np.int64),
         )
+
+    def _relabelled(self, ep: DemoEpisode, weights: Mapping[str, float]) -> np.ndarray:
+        recorded = dict(self.env_settings.get("reward_weights") or {})
+        if set(weights) != set(REWARD_TERMS) or set(recorded) != set(REWARD_TERMS):
+            raise DatasetError(f"{self.path}: reward relabelling needs the weights {', '.join(REWARD_TERMS)} "
+                               f"(recorded: {', '.join(sorted(recorded)) or 'none'})")
+        out = np.zeros(ep.n_steps)
+        for name in REWARD_TERMS:
+            key = f"reward_{name}"
+            if key not in ep.infos:
+                raise DatasetError(f"{self.path}: episode {ep.id} has no recorded term {key!r} to relabel")
+            term = np.asarray(ep.infos[key], dtype=np.float64)[1:]  # [0] is the reset's
+            if recorded[name] == 0:
+                if weights[name] != 0:
+                    raise DatasetError(f"{self.path}: the reward term {name!r} was recorded with weight 0; it cannot "
+                                       f"be relabelled to {weights[name]}")
+                continue
+            out += term * (float(weights[name]) / float(recorded[name]))
+        return out
 
     def trajectories(self) -> list[Trajectory]:
         return [ep.load_trajectory() for ep in self.episodes]
@@ -368,7 +395,7 @@ def dataset_dir(root: str | os.PathLike, dataset_id: str = DEFAULT_DATASET_ID) -
         parse_dataset_id(dataset_id)
     except ValueError as exc:
         raise DatasetError(_one_line(exc)) from None
-    return Path(root) / dataset_id
+    return Path(root).absolute() / dataset_id  # Minari mis-joins a relative data path (a doubled prefix)
 
 
 # --- reading ------------------------------------------------------------------------------------------------

@@ -1,0 +1,88 @@
+"""``hysteroguide sweep``: training runs over a grid or a random draw of settings and seeds, on Ray Tune."""
+
+from __future__ import annotations
+
+from pathlib import Path
+from typing import Annotated
+
+import typer
+from rich.table import Table
+
+from ._common import OutOpt, console, fail, progress_bar
+
+
+def sweep(
+    config: Annotated[Path, typer.Option(help="The sweep file (TOML; see examples/sweeps/).")],
+    out: OutOpt,
+    address: Annotated[str | None, typer.Option(help="A Ray cluster to run on ('ray start --head' prints it; "
+                                                     "'auto' finds a local one). Default: a local instance on "
+                                                     "127.0.0.1 with one trial per core.")] = None,
+    max_concurrent: Annotated[int | None, typer.Option(help="At most this many trials at once (default: as "
+                                                            "many as there are CPUs).")] = None,
+    resume: Annotated[bool, typer.Option("--resume", help="Continue the interrupted sweep in --out (same file): "
+                                                          "only unfinished trials run.")] = False,
+) -> None:
+    """Run a sweep: every point of the sweep file × every seed, each an ordinary training run, on Ray Tune.
+
+    Writes DIR/sweep.json, sweep.csv and sensitivity.png; exits 0 only when every trial finished.
+    """
+    from ..experiments import INSTALL_HINT, RayUnavailable, ray_available
+    from ..experiments.spec import SweepError, load_sweep
+
+    if max_concurrent is not None and max_concurrent < 1:
+        fail(f"--max-concurrent {max_concurrent} must be >= 1")
+    try:
+        spec = load_sweep(config)
+        spec_text = config.read_text()
+        from ..experiments.sweep import check_out
+
+        check_out(out.resolve(), spec_text, resume)
+    except SweepError as exc:
+        fail(str(exc))
+    if not ray_available():
+        fail(f"sweeps run on Ray, which is not installed: {INSTALL_HINT}")
+    from ..experiments.sweep import run_sweep
+
+    n = len(spec.trials())
+    console.print(f"sweep {config}: {n} trials ({len(spec.points())} points × {len(spec.seeds)} seeds), "
+                  f"{spec.episodes} episodes each" + (f", at most {spec.minutes:g} min each" if spec.minutes else ""))
+    with progress_bar() as bar:
+        tasks: dict[str, int] = {}
+
+        def progress(stage: str, done: int, total: int) -> None:
+            if stage not in tasks:
+                tasks[stage] = bar.add_task(stage, total=total)
+            bar.update(tasks[stage], completed=done, total=total)
+
+        try:
+            result = run_sweep(spec, spec_text, out, address=address, max_concurrent=max_concurrent, resume=resume,
+                               progress=progress)
+        except (SweepError, RayUnavailable) as exc:
+            bar.stop()
+            fail(str(exc))
+    _print_points(result.summary)
+    console.print(f"{result.n_finished} of {len(result.trials)} trials finished in {result.wall_s / 60:.1f} min; "
+                  f"wrote {result.out}/sweep.json, sweep.csv" + (", sensitivity.png" if spec.parameters else ""))
+    if not result.complete:
+        bad = [t for t in result.trials if t["status"] == "error"]
+        for t in bad[:5]:
+            console.print(f"[red]{t['id']}[/] failed: {t.get('error', '')}", highlight=False)
+        console.print(f"not finished: {len(result.trials) - result.n_finished} trials; continue with "
+                      f"'hysteroguide sweep --config {config} --out {out} --resume'")
+        raise typer.Exit(1)
+
+
+def _print_points(summary: dict) -> None:
+    metric = summary["metric"]
+    table = Table("point", "settings", "seeds", f"{metric} median", "mean [95 % CI]", "F_i (N·s)", "t_e (s)",
+                  title=f"Sweep: per point (best by {metric}, {summary['mode']})")
+    best = (summary.get("best") or {}).get("point")
+    for p in summary["points"]:
+        m = p["metrics"][metric]
+        fi, te = p["metrics"]["eval/integral_force_Ns"], p["metrics"]["eval/execution_time_s"]
+        cfg = ", ".join(f"{k}={v:g}" if isinstance(v, float) else f"{k}={v}" for k, v in p["config"].items()) or "-"
+        table.add_row(f"{p['point']}{' *' if p['point'] == best else ''}", cfg, f"{p['n_finished']}/{p['n_seeds']}",
+                      "-" if m is None else f"{m['median']:.3g}",
+                      "-" if m is None else f"{m['mean']:.3g} [{m['ci95_low']:.3g}, {m['ci95_high']:.3g}]",
+                      "-" if fi is None else f"{fi['median']:.3g}", "-" if te is None else f"{te['median']:.3g}")
+    console.print(table)

@@ -1,0 +1,86 @@
+"""Sweep figures: each metric against each swept parameter (seeds as points, medians as lines), and a heat map
+of the ranked metric's median over two grid parameters."""
+
+from __future__ import annotations
+
+from pathlib import Path
+from typing import Any
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+
+from .._io import write_with  # noqa: E402
+from .spec import SweepSpec  # noqa: E402
+
+LABELS = {"eval/success_rate": "success rate", "eval/mean_return": "mean return",
+          "eval/max_force_N": "F_max (N)", "eval/integral_force_Ns": "F_i (N·s)",
+          "eval/execution_time_s": "t_e (s)", "eval/force_fft": "F_FFT 1-13 Hz"}
+SHOWN = ("eval/success_rate", "eval/integral_force_Ns", "eval/execution_time_s")  # the reward study's questions
+
+
+def sensitivity(spec: SweepSpec, rows: list[dict[str, Any]], path: str | Path) -> Path:
+    """One column per swept parameter, one row per metric (the ranked one, then success, F_i and t_e)."""
+    metrics = list(dict.fromkeys([spec.metric, *SHOWN]))
+    params = list(spec.parameters)
+    done = [r for r in rows if r["status"] == "finished"]
+    fig, axes = plt.subplots(len(metrics), len(params), figsize=(3.2 * len(params) + 0.6, 2.4 * len(metrics)),
+                             squeeze=False, sharex="col")
+    for j, p in enumerate(params):
+        values = np.array([float(r["config"][p]) for r in done])
+        log = bool(len(values)) and values.min() > 0 and values.max() / values.min() >= 8
+        for i, m in enumerate(metrics):
+            ax = axes[i, j]
+            y = np.array([np.nan if r["metrics"].get(m) is None else r["metrics"][m] for r in done], dtype=float)
+            ax.plot(values, y, "o", color="#4a6fa5", alpha=0.55, ms=4, label="one seed")
+            xs = np.unique(values)
+            if len(xs) <= 12:  # grid-like: the median at each value
+                med = [np.nanmedian(y[values == x]) if np.isfinite(y[values == x]).any() else np.nan for x in xs]
+                ax.plot(xs, med, "-", color="#7a1f2b", lw=1.6, label="median over seeds")
+            if log:
+                ax.set_xscale("log")
+            if j == 0:
+                ax.set_ylabel(LABELS.get(m, m))
+            if i == len(metrics) - 1:
+                ax.set_xlabel(p)
+            ax.grid(alpha=0.3)
+    axes[0, 0].legend(fontsize=7, loc="best")
+    n_done = len(done)
+    fig.suptitle(f"Sweep ({spec.preset} preset, {spec.episodes} episodes per trial, seeds {list(spec.seeds)}): "
+                 f"{n_done} of {len(rows)} trials finished", fontsize=9)
+    fig.tight_layout()
+    return _save(fig, path)
+
+
+def heatmap(spec: SweepSpec, rows: list[dict[str, Any]], path: str | Path) -> Path:
+    """The median of the ranked metric over seeds at each (x, y) of the two grid parameters."""
+    (px, xs), (py, ys) = list(spec.grid_axes.items())
+    grid = np.full((len(ys), len(xs)), np.nan)
+    for a, x in enumerate(xs):
+        for b, yv in enumerate(ys):
+            vals = [r["metrics"][spec.metric] for r in rows if r["status"] == "finished"
+                    and r["config"][px] == x and r["config"][py] == yv and r["metrics"].get(spec.metric) is not None]
+            if vals:
+                grid[b, a] = float(np.median(vals))
+    fig, ax = plt.subplots(figsize=(1.1 * len(xs) + 2.5, 0.8 * len(ys) + 1.8))
+    im = ax.imshow(grid, origin="lower", cmap="viridis", aspect="auto")
+    ax.set_xticks(range(len(xs)), [f"{x:g}" if isinstance(x, float) else str(x) for x in xs])
+    ax.set_yticks(range(len(ys)), [f"{y:g}" if isinstance(y, float) else str(y) for y in ys])
+    ax.set_xlabel(px)
+    ax.set_ylabel(py)
+    for b in range(len(ys)):
+        for a in range(len(xs)):
+            if np.isfinite(grid[b, a]):
+                ax.text(a, b, f"{grid[b, a]:.3g}", ha="center", va="center", color="w", fontsize=8)
+    fig.colorbar(im, ax=ax, label=f"median {LABELS.get(spec.metric, spec.metric)}")
+    fig.tight_layout()
+    return _save(fig, path)
+
+
+def _save(fig: plt.Figure, path: str | Path) -> Path:
+    try:
+        return write_with(path, lambda p: fig.savefig(p, dpi=120, format="png"))
+    finally:
+        plt.close(fig)

@@ -1,0 +1,269 @@
+"""A sweep: every trial of a :class:`SweepSpec` as a Ray Tune trial, locally or on a cluster, resumable.
+
+The sweep folder ``DIR`` is Ray Tune's experiment folder (``tuner.pkl``, ``experiment_state-*.json``), and each
+trial's Tune folder ``DIR/<trial id>/`` (``params.json``, ``result.json``, ``progress.csv``) also holds the trial
+itself (:mod:`.trial`: ``trial.json``, ``final.json`` and the training run folder ``run/``). Beside them:
+
+- ``sweep.toml``  the sweep file as given (a resume must be given the same file: ``Tuner.restore`` is for
+  resuming an unchanged spec only);
+- ``sweep.json``  every trial (``config``, ``seed``, ``status``, its final metrics), the per-point summary (median,
+  mean, bootstrap 95 % CI and interquartile mean over seeds) and the best point;
+- ``sweep.csv``   one row per trial;
+- ``sensitivity.png`` (each metric against each swept parameter: seeds as points, medians as lines) and, with
+  two grid parameters, ``heatmap.png``.
+
+A sweep is finished when every trial has its ``final.json`` -- not when Tune returns: an interrupted ``fit()``
+returns normally (stack-notes.md). On a cluster, ``DIR`` must be on a file system every node sees (NFS), as Ray
+Tune requires of a local ``storage_path`` across nodes.
+"""
+
+from __future__ import annotations
+
+import csv
+import io
+import threading
+import time
+from collections.abc import Callable
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from .._io import write_json, write_text
+from . import _ray
+from .spec import TRIAL_METRICS, SweepError, SweepSpec, TrialSpec
+from .trial import read_final, run_trial
+
+SWEEP_FILE, SWEEP_JSON, SWEEP_CSV = "sweep.toml", "sweep.json", "sweep.csv"
+SWEEP_FORMAT = 1
+STATUSES = ("finished", "error", "unfinished")
+
+
+@dataclass(frozen=True)
+class SweepResult:
+    out: Path
+    trials: list[dict[str, Any]]
+    summary: dict[str, Any]
+    wall_s: float
+
+    @property
+    def complete(self) -> bool:
+        return all(t["status"] == "finished" for t in self.trials)
+
+    @property
+    def n_finished(self) -> int:
+        return sum(t["status"] == "finished" for t in self.trials)
+
+
+def _tune_trial(config: dict[str, Any]) -> None:
+    """The Ray Tune function trainable: one trial, its episodes reported as they come, its final metrics last."""
+    spec = dict(config["spec"])
+    root = Path(spec.pop("root"))
+    trial = TrialSpec.from_dict(spec)
+
+    def forward(row: dict[str, Any]) -> None:
+        _ray.report({k: v for k, v in row.items() if isinstance(v, int | float) and not isinstance(v, bool)})
+
+    final = run_trial(trial, root / trial.id, report=forward)
+    _ray.report({**final["metrics"], "trial/finished": 1, "trial/episodes": final["episodes"]})
+
+
+def check_out(out: Path, spec_text: str, resume: bool) -> None:
+    """Refuse a folder that would lose work: a new sweep needs an empty (or absent) folder; a resume needs the
+    folder of a sweep started with the same file."""
+    stored = out / SWEEP_FILE
+    if resume:
+        if not stored.is_file():
+            raise SweepError(f"--out {out}: no sweep to resume ({SWEEP_FILE} is missing)")
+        if stored.read_text() != spec_text:
+            raise SweepError(f"--out {out}: the sweep there was started with another file ({stored}); a resume "
+                             f"needs the same file -- start a new sweep in a new folder to change it")
+    elif out.exists() and (not out.is_dir() or any(out.iterdir())):
+        raise SweepError(f"--out {out}: already holds files; pass --resume to continue that sweep or choose a new "
+                         f"folder")
+
+
+def prepare(trials: list[TrialSpec], progress: Callable[[str, int, int], None] | None = None) -> None:
+    """Mesh every anatomy and generate every default expert cohort the trials need, once, before any trial
+    starts (so parallel trials never mesh or generate the same thing twice)."""
+    from ..anatomy import build_anatomy
+    from ..experts.generate import default_demos, default_demos_root
+
+    anatomies = {json_key(t.anatomy): t for t in trials}
+    for i, t in enumerate(anatomies.values()):
+        build_anatomy(t.anatomy_params())
+        if progress is not None:
+            progress("meshing anatomies", i + 1, len(anatomies))
+    cohorts = {json_key(t.anatomy): t for t in trials if t.demos is None and t.train_config().schedule.uses_demos}
+    for t in cohorts.values():
+        params = t.anatomy_params()
+        if not default_demos_root(params).exists():
+            n = [0]
+
+            def tick(_episode, n=n) -> None:
+                n[0] += 1
+                if progress is not None:
+                    progress("expert cohort (once per anatomy)", n[0], 25)
+
+            default_demos(params, progress=tick)
+
+
+def json_key(d: dict[str, Any]) -> str:
+    import json
+
+    return json.dumps(d, sort_keys=True)
+
+
+def run_sweep(spec: SweepSpec, spec_text: str, out: str | Path, *, address: str | None = None,
+              max_concurrent: int | None = None, resume: bool = False,
+              progress: Callable[[str, int, int], None] | None = None) -> SweepResult:
+    """Run (or resume) the sweep into ``out``; returns every trial's status and metrics (also written)."""
+    out = Path(out).resolve()
+    check_out(out, spec_text, resume)
+    trials = spec.trials()
+    prepare(trials, progress)
+    out.mkdir(parents=True, exist_ok=True)
+    if not resume:
+        write_text(out / SWEEP_FILE, spec_text)
+    t0 = time.perf_counter()
+    with _ray.connect(address) as connection:
+        configs = [{**t.as_dict(), "root": str(out)} for t in trials]
+        watcher = _Watcher(out, trials, progress)
+        watcher.start()
+        try:
+            _ray.run_tune(_tune_trial, configs, experiment_dir=str(out), dirname=lambda c: c["id"],
+                          max_concurrent=max_concurrent, resume=resume)
+        finally:
+            watcher.stop()
+        cpus = connection.cpus
+    wall_s = time.perf_counter() - t0
+    return write_results(spec, out, trials, wall_s=wall_s,
+                         ray={"address": connection.address, "cpus": cpus, "max_concurrent": max_concurrent})
+
+
+class _Watcher:
+    """Calls ``progress("trials", finished, total)`` as trials write their ``final.json`` (a thread polling the
+    folder: nothing of it is pickled into Tune's state)."""
+
+    def __init__(self, out: Path, trials: list[TrialSpec], progress: Callable[[str, int, int], None] | None) -> None:
+        self.out, self.trials, self.progress = out, trials, progress
+        self._stop = threading.Event()
+        self._thread = threading.Thread(target=self._run, daemon=True)
+
+    def start(self) -> None:
+        if self.progress is not None:
+            self._thread.start()
+
+    def _run(self) -> None:
+        while True:
+            done = sum(read_final(self.out / t.id) is not None for t in self.trials)
+            self.progress("trials", done, len(self.trials))
+            if self._stop.wait(1.0):
+                return
+
+    def stop(self) -> None:
+        self._stop.set()
+        if self._thread.is_alive():
+            self._thread.join()
+            done = sum(read_final(self.out / t.id) is not None for t in self.trials)
+            self.progress("trials", done, len(self.trials))
+
+
+def trial_rows(out: Path, trials: list[TrialSpec]) -> list[dict[str, Any]]:
+    rows = []
+    for t in trials:
+        final = read_final(out / t.id)
+        if final is not None:
+            status = "finished"
+        elif (out / t.id / "error.txt").is_file() or (out / t.id / "error.pkl").is_file():
+            status = "error"
+        else:
+            status = "unfinished"
+        row: dict[str, Any] = {"id": t.id, "point": t.point, "seed": t.seed, "config": t.values, "status": status,
+                               "metrics": (final or {}).get("metrics", {})}
+        for key in ("episodes", "env_steps", "updates", "train_s", "trial_s", "stopped_early", "budget_stopped"):
+            row[key] = (final or {}).get(key)
+        if status == "error":
+            row["error"] = _error_line(out / t.id)
+        rows.append(row)
+    return rows
+
+
+def _error_line(trial_dir: Path) -> str:
+    path = trial_dir / "error.txt"
+    if not path.is_file():
+        return "the trial failed (see its folder)"
+    lines = [line for line in path.read_text(errors="replace").splitlines() if line.strip()]
+    return lines[-1][:300] if lines else "the trial failed (see error.txt)"
+
+
+def point_summary(spec: SweepSpec, rows: list[dict[str, Any]], seed: int = 0) -> list[dict[str, Any]]:
+    """Per point, over its finished seeds: each metric's median, mean, interquartile mean and a bootstrap 95 % CI
+    of the mean (2000 resamples, seeded)."""
+    rng = np.random.default_rng(seed)
+    out = []
+    for point in sorted({r["point"] for r in rows}):
+        mine = [r for r in rows if r["point"] == point]
+        done = [r for r in mine if r["status"] == "finished"]
+        entry: dict[str, Any] = {"point": point, "config": mine[0]["config"], "n_seeds": len(mine),
+                                 "n_finished": len(done), "metrics": {}}
+        for m in TRIAL_METRICS:
+            x = np.array([r["metrics"][m] for r in done if r["metrics"].get(m) is not None], dtype=float)
+            entry["metrics"][m] = _stats(x, rng) if len(x) else None  # None: no seed had the metric defined
+        out.append(entry)
+    return out
+
+
+def _stats(x: np.ndarray, rng: np.random.Generator) -> dict[str, float]:
+    boot = rng.choice(x, size=(2000, len(x)), replace=True).mean(axis=1)
+    lo, hi = np.percentile(boot, [2.5, 97.5])
+    return {"median": float(np.median(x)), "mean": float(np.mean(x)), "iqm": iqm(x), "ci95_low": float(lo),
+            "ci95_high": float(hi), "n": int(len(x))}
+
+
+def iqm(x: np.ndarray) -> float:
+    """Interquartile mean: the mean of the middle 50 % (rliable; Agarwal et al. 2021), by sorted-rank trimming
+    of a quarter at each end (the plain mean below 4 values)."""
+    x = np.sort(np.asarray(x, dtype=float))
+    n = len(x)
+    k = n // 4
+    return float(np.mean(x[k:n - k])) if n >= 4 else float(np.mean(x))
+
+
+def write_results(spec: SweepSpec, out: Path, trials: list[TrialSpec], *, wall_s: float,
+                  ray: dict[str, Any]) -> SweepResult:
+    rows = trial_rows(out, trials)
+    points = point_summary(spec, rows)
+    scored = [p for p in points if p["metrics"][spec.metric] is not None]
+    best = None
+    if scored:
+        sign = 1.0 if spec.mode == "max" else -1.0
+        best = max(scored, key=lambda p: sign * p["metrics"][spec.metric]["median"])
+    summary = {"format": SWEEP_FORMAT, "spec": spec.to_dict(), "fingerprint": spec.fingerprint(),
+               "metric": spec.metric, "mode": spec.mode, "n_trials": len(rows),
+               "n_finished": sum(r["status"] == "finished" for r in rows),
+               "complete": all(r["status"] == "finished" for r in rows), "wall_s": wall_s, "ray": ray,
+               "trials": rows, "points": points, "best": best}
+    write_json(out / SWEEP_JSON, summary)
+    write_text(out / SWEEP_CSV, _csv(spec, rows))
+    from .plots import heatmap, sensitivity
+
+    if any(r["status"] == "finished" for r in rows) and spec.parameters:
+        sensitivity(spec, rows, out / "sensitivity.png")
+        if len(spec.grid_axes) == 2 and not spec.ranges:
+            heatmap(spec, rows, out / "heatmap.png")
+    return SweepResult(out, rows, summary, wall_s)
+
+
+def _csv(spec: SweepSpec, rows: list[dict[str, Any]]) -> str:
+    buf = io.StringIO()
+    params = list(spec.parameters)
+    w = csv.writer(buf, lineterminator="\n")
+    w.writerow(["id", "point", "seed", *params, "status", *TRIAL_METRICS, "episodes", "trial_s", "budget_stopped"])
+    for r in rows:
+        w.writerow([r["id"], r["point"], r["seed"], *(r["config"].get(p) for p in params), r["status"],
+                    *(r["metrics"].get(m, "") for m in TRIAL_METRICS), r["episodes"] if r["episodes"] is not None
+                    else "", "" if r["trial_s"] is None else f"{r['trial_s']:.2f}",
+                    "" if r["budget_stopped"] is None else r["budget_stopped"]])
+    return buf.getvalue()

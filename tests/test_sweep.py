@@ -1,0 +1,249 @@
+"""``hysteroguide sweep``: sweep files (bad ones: exit 2, nothing started), a tiny real sweep on a local Ray instance
+(layout, per-trial results equal to a serial run, loopback only), an interrupted sweep resumed, and Ray missing."""
+
+from __future__ import annotations
+
+import json
+import os
+import signal
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+import numpy as np
+import pytest
+from typer.testing import CliRunner
+
+from hysteroguide.cli import app
+from hysteroguide.experiments import ray_available
+from hysteroguide.experiments.spec import TRIAL_METRICS, SweepError, parse_sweep
+from hysteroguide.experiments.sweep import iqm, point_summary
+from hysteroguide.experiments.trial import read_final, run_trial
+
+runner = CliRunner()
+
+BASE = {"schedule.pretrain_updates": 20, "schedule.learning_starts": 32, "sac.batch_size": 32,
+        "schedule.buffer_size": 20000, "schedule.eval_every": 0, "env.max_episode_time_s": 1.5,
+        "anatomy.target_tetrahedra": 500, "anatomy.target_collision_triangles": 1500,
+        "anatomy.target_visual_faces": 4000}
+
+
+def sweep_toml(demos: Path, *, episodes: int = 2, extra: str = "") -> str:
+    base = "\n".join(f'"{k}" = {v!r}' for k, v in BASE.items())
+    return (f'preset = "fast"\nepisodes = {episodes}\nseeds = [0, 1]\nmetric = "eval/integral_force_Ns"\n'
+            f'eval_episodes = 1\ndemos = "{demos}"\n{extra}\n[parameters]\n"reward.force" = [1.0, 4.0]\n'
+            f'[base]\n{base}\n')
+
+
+# --- the sweep file ------------------------------------------------------------------------------------------
+def test_grid_and_random_points_and_trials():
+    spec = parse_sweep({"episodes": 3, "seeds": [0, 5], "parameters": {"reward.force": [1.0, 2.0, 4.0],
+                                                                        "sac.tau": [0.005, 0.01]}})
+    trials = spec.trials()
+    assert len(spec.points()) == 6 and len(trials) == 12
+    assert [t.id for t in trials[:3]] == ["p000-s0", "p000-s5", "p001-s0"]
+    assert trials[0].reward["force"] == 1.0 and trials[0].train["sac"]["tau"] == 0.005
+    assert {t.train["schedule"]["episodes"] for t in trials} == {3} and trials[1].train["schedule"]["seed"] == 5
+    data = {"seeds": [0], "samples": 50, "sampler_seed": 3,
+            "parameters": {"reward.time": {"low": 0.025, "high": 0.4, "log": True},
+                           "schedule.updates_per_round": {"low": 1, "high": 8}}}
+    rnd = parse_sweep(data)
+    pts = rnd.points()
+    t = np.array([p["reward.time"] for p in pts])
+    assert rnd.search == "random" and len(pts) == 50 and ((t >= 0.025) & (t <= 0.4)).all()
+    assert 0.03 < np.median(t) < 0.3  # log-uniform: the median near the geometric mean 0.1
+    assert all(isinstance(p["schedule.updates_per_round"], int) for p in pts)
+    assert pts == parse_sweep(data).points()  # seeded draws
+    assert pts != parse_sweep({**data, "sampler_seed": 4}).points()
+
+
+@pytest.mark.parametrize(("data", "message"), [
+    ({"parameters": {"reward.forse": [1.0]}}, "unknown parameter"),
+    ({"parameters": {"physics.dt": [1.0]}}, "namespace"),
+    ({"parameters": {"reward.force": []}}, "empty list"),
+    ({"episodes": 0}, "episodes=0"),
+    ({"minutes": 0}, "minutes=0"),
+    ({"seeds": []}, "seeds"),
+    ({"metric": "eval/fun"}, "metric"),
+    ({"parameters": {"sac.gamma": [0.99, 2.0]}}, "gamma"),
+    ({"parameters": {"reward.force": [-1.0]}}, "RewardWeights.force"),
+    ({"parameters": {"schedule.seed": [1, 2]}}, "seeds"),
+    ({"search": "grid", "parameters": {"reward.time": {"low": 0.1, "high": 0.2}}}, "lists only"),
+    ({"parameters": {"reward.time": {"low": 0.2, "high": 0.1}}}, "low < high"),
+    ({"color": "red"}, "unknown key"),
+])
+def test_bad_sweep_files_name_the_key(data, message):
+    with pytest.raises(SweepError, match=message):
+        parse_sweep(data, source="s.toml")
+
+
+def test_bad_file_exits_2_and_starts_nothing(tmp_path):
+    bad = tmp_path / "bad.toml"
+    bad.write_text('episodes = 5\n[parameters]\n"reward.forse" = [1.0, 2.0]\n')
+    out = tmp_path / "out"
+    res = runner.invoke(app, ["sweep", "--config", str(bad), "--out", str(out)])
+    assert res.exit_code == 2 and "reward.forse" in res.output and len(res.output.strip().splitlines()) <= 3
+    assert not out.exists()
+    res = runner.invoke(app, ["sweep", "--config", str(tmp_path / "none.toml"), "--out", str(out)])
+    assert res.exit_code == 2 and "not found" in res.output and not out.exists()
+    busy = tmp_path / "busy"
+    busy.mkdir()
+    (busy / "keep.txt").write_text("mine")
+    good = tmp_path / "good.toml"
+    good.write_text('episodes = 5\n[parameters]\n"reward.force" = [1.0, 2.0]\n')
+    res = runner.invoke(app, ["sweep", "--config", str(good), "--out", str(busy)])
+    assert res.exit_code == 2 and "already holds files" in res.output
+    res = runner.invoke(app, ["sweep", "--config", str(good), "--out", str(tmp_path / "new"), "--resume"])
+    assert res.exit_code == 2 and "no sweep to resume" in res.output
+    assert sorted(p.name for p in busy.iterdir()) == ["keep.txt"]
+
+
+def test_without_ray_the_sweep_says_how_to_install_and_the_rest_works(tmp_path, monkeypatch):
+    from hysteroguide.experiments import _ray
+
+    def missing():
+        raise _ray.RayUnavailable(f"Ray is not installed (ray): {_ray.INSTALL_HINT}")
+
+    monkeypatch.setattr(_ray, "ray_module", missing)
+    good = tmp_path / "good.toml"
+    good.write_text('episodes = 5\n[parameters]\n"reward.force" = [1.0, 2.0]\n')
+    res = runner.invoke(app, ["sweep", "--config", str(good), "--out", str(tmp_path / "out")])
+    assert res.exit_code == 2 and "pip install 'hysteroguide[ray]'" in res.output
+    assert not (tmp_path / "out").exists()
+    assert runner.invoke(app, ["version"]).exit_code == 0
+
+
+def test_point_statistics_on_known_values():
+    assert iqm(np.array([1.0, 2.0, 3.0, 4.0, 100.0, 5.0, 6.0, 7.0])) == pytest.approx(np.mean([3, 4, 5, 6]))
+    assert iqm(np.array([1.0, 2.0, 9.0])) == pytest.approx(4.0)
+    spec = parse_sweep({"seeds": [0, 1, 2], "parameters": {"reward.force": [1.0]}})
+    rows = [{"point": 0, "config": {"reward.force": 1.0}, "status": "finished",
+             "metrics": {m: float(v) for m in TRIAL_METRICS}} for v in (1, 2, 6)]
+    rows[2]["metrics"]["eval/execution_time_s"] = None  # undefined (no success): left out, never a number
+    (p,) = point_summary(spec, rows)
+    s = p["metrics"]["eval/success_rate"]
+    assert (s["median"], s["mean"], s["n"]) == (2.0, 3.0, 3) and 1.0 <= s["ci95_low"] <= 3.0 <= s["ci95_high"] <= 6
+    assert p["metrics"]["eval/execution_time_s"]["n"] == 2
+
+
+def test_a_wall_clock_budget_ends_the_trial_between_episodes(small_demos, tmp_path):
+    root, _ = small_demos
+    spec = parse_sweep({"episodes": 5, "minutes": 1e-6, "eval_episodes": 1, "demos": str(root), "base": BASE})
+    final = run_trial(spec.trials()[0], tmp_path / "t")
+    assert final["budget_stopped"] and final["episodes"] == 0 and read_final(tmp_path / "t") == final
+
+
+# --- on Ray ----------------------------------------------------------------------------------------------------
+needs_ray = pytest.mark.skipif(not ray_available(), reason="Ray is not installed (pip install 'hysteroguide[ray]')")
+
+
+@pytest.fixture(scope="module")
+def local_ray():
+    """A local Ray instance started by the test (2 CPUs, loopback only, no dashboard)."""
+    from hysteroguide.experiments._ray import connect
+
+    with connect("local", num_cpus=2) as c:
+        yield c
+
+
+def _listening_sockets_of_ray() -> list[tuple[str, int, str]]:
+    """(process name, pid, local address) of every TCP socket in LISTEN held by a Ray process."""
+    inodes: dict[str, str] = {}
+    for name in ("tcp", "tcp6"):
+        for line in Path(f"/proc/net/{name}").read_text().splitlines()[1:]:
+            f = line.split()
+            if f[3] == "0A":  # LISTEN
+                inodes[f[9]] = f[1]
+    out = []
+    for pid in filter(str.isdigit, os.listdir("/proc")):
+        try:
+            cmd = Path(f"/proc/{pid}/cmdline").read_bytes().replace(b"\0", b" ").decode(errors="replace")
+            if "ray" not in cmd:
+                continue
+            for fd in os.listdir(f"/proc/{pid}/fd"):
+                target = os.readlink(f"/proc/{pid}/fd/{fd}")
+                if target.startswith("socket:[") and target[8:-1] in inodes:
+                    out.append((cmd.split()[0], int(pid), inodes[target[8:-1]]))
+        except OSError:
+            continue
+    return out
+
+
+def _is_loopback(hex_addr: str) -> bool:
+    ip = hex_addr.split(":")[0]
+    if len(ip) == 8:  # IPv4, little-endian: 127.x.x.x ends in 7F
+        return ip[6:8] == "7F"
+    return ip == "00000000000000000000000001000000" or ip.endswith("0100007F")  # ::1, ::ffff:127.0.0.1
+
+
+@needs_ray
+def test_a_tiny_sweep_end_to_end_on_local_ray(local_ray, small_demos, tmp_path):
+    root, _ = small_demos
+    cfg = tmp_path / "tiny.toml"
+    cfg.write_text(sweep_toml(root))
+    out = tmp_path / "sweep"
+    res = runner.invoke(app, ["sweep", "--config", str(cfg), "--out", str(out), "--max-concurrent", "2"])
+    assert res.exit_code == 0, res.output
+    listening = _listening_sockets_of_ray()
+    assert listening and all(_is_loopback(a) for _, _, a in listening), listening
+    data = json.loads((out / "sweep.json").read_text())
+    assert data["complete"] and data["n_trials"] == 4 and data["n_finished"] == 4
+    assert [t["id"] for t in data["trials"]] == ["p000-s0", "p000-s1", "p001-s0", "p001-s1"]
+    for t in data["trials"]:
+        assert t["status"] == "finished" and set(t["metrics"]) == set(TRIAL_METRICS) and t["episodes"] == 2
+        run = out / t["id"] / "run"
+        for name in ("config.toml", "metrics.jsonl", "policy.pt", "checkpoint.pt"):
+            assert (run / name).is_file(), (t["id"], name)
+        assert (out / t["id"] / "result.json").is_file()  # Ray Tune's own record, in the same trial folder
+    assert {t["config"]["reward.force"] for t in data["trials"]} == {1.0, 4.0}
+    lines = (out / "sweep.csv").read_text().splitlines()
+    assert lines[0].startswith("id,point,seed,reward.force,status") and len(lines) == 5
+    assert (out / "sensitivity.png").stat().st_size > 10_000 and (out / "tuner.pkl").is_file()
+    # the same trial run here, one by one, without Ray: the same numbers
+    spec = parse_sweep(_toml(cfg), source=str(cfg))
+    serial = run_trial(spec.trials()[3], tmp_path / "serial")
+    assert serial["metrics"] == data["trials"][3]["metrics"] and serial["env_steps"] == data["trials"][3]["env_steps"]
+
+
+def _toml(path: Path) -> dict:
+    import tomllib
+
+    return tomllib.loads(path.read_text())
+
+
+@needs_ray
+def test_an_interrupted_sweep_resumes_with_the_same_results(local_ray, small_demos, tmp_path):
+    """SIGINT during a sweep (its own local Ray instance in a subprocess), then --resume here: only unfinished
+    trials run again, and every trial's numbers equal those of an uninterrupted sweep (previous test's spec)."""
+    root, _ = small_demos
+    cfg = tmp_path / "tiny.toml"
+    cfg.write_text(sweep_toml(root, episodes=3))
+    out = tmp_path / "sweep"
+    env = dict(os.environ, PYTHONUNBUFFERED="1")
+    proc = subprocess.Popen([sys.executable, "-m", "hysteroguide.cli", "sweep", "--config", str(cfg), "--out",
+                             str(out), "--max-concurrent", "1"], stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
+                            env=env)
+    deadline = time.monotonic() + 240
+    while time.monotonic() < deadline and read_final(out / "p000-s0") is None and proc.poll() is None:
+        time.sleep(0.5)
+    assert read_final(out / "p000-s0") is not None, proc.stdout.read().decode()[-2000:] if proc.poll() else ""
+    proc.send_signal(signal.SIGINT)
+    text = proc.communicate(timeout=120)[0].decode()
+    assert proc.returncode != 0, text  # not every trial finished: never exit 0
+    first = (out / "p000-s0" / "final.json").stat().st_mtime_ns
+    unfinished = [t for t in ("p000-s1", "p001-s0", "p001-s1") if read_final(out / t) is None]
+    assert unfinished, "the interrupt came too late to test a resume"
+    res = runner.invoke(app, ["sweep", "--config", str(cfg), "--out", str(out), "--resume"])
+    assert res.exit_code == 0, res.output
+    data = json.loads((out / "sweep.json").read_text())
+    assert data["complete"] and (out / "p000-s0" / "final.json").stat().st_mtime_ns == first
+    spec = parse_sweep(_toml(cfg), source=str(cfg))
+    for trial, row in zip(spec.trials(), data["trials"], strict=True):
+        if trial.id in unfinished[:1]:  # one interrupted trial, rerun here one by one
+            serial = run_trial(trial, tmp_path / "serial" / trial.id)
+            assert serial["metrics"] == row["metrics"], trial.id
+    cfg2 = tmp_path / "other.toml"
+    cfg2.write_text(sweep_toml(root, episodes=4))
+    res = runner.invoke(app, ["sweep", "--config", str(cfg2), "--out", str(out), "--resume"])
+    assert res.exit_code == 2 and "another file" in res.output
