@@ -45,6 +45,11 @@ def test_grid_and_random_points_and_trials():
     assert [t.id for t in trials[:3]] == ["p000-s0", "p000-s5", "p001-s0"]
     assert trials[0].reward["force"] == 1.0 and trials[0].train["sac"]["tau"] == 0.005
     assert {t.train["schedule"]["episodes"] for t in trials} == {3} and trials[1].train["schedule"]["seed"] == 5
+    oat = parse_sweep({"search": "one-at-a-time", "base": {"reward.time": 0.2},
+                       "parameters": {"reward.force": [1.0, 2.0, 4.0], "reward.time": [0.1, 0.2]}})
+    assert oat.baseline() == {"reward.force": 2.0, "reward.time": 0.2} and oat.points() == [
+        {"reward.force": 2.0, "reward.time": 0.2}, {"reward.force": 1.0, "reward.time": 0.2},
+        {"reward.force": 4.0, "reward.time": 0.2}, {"reward.force": 2.0, "reward.time": 0.1}]
     data = {"seeds": [0], "samples": 50, "sampler_seed": 3,
             "parameters": {"reward.time": {"low": 0.025, "high": 0.4, "log": True},
                            "schedule.updates_per_round": {"low": 1, "high": 8}}}

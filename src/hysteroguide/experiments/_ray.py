@@ -101,6 +101,11 @@ def wait_one(refs: list[Any]) -> tuple[Any, list[Any]]:
     return done[0], rest
 
 
+def node_id() -> str:
+    """The Ray node this process runs on (inside a task or trial)."""
+    return str(ray_module().get_runtime_context().get_node_id())
+
+
 def report(metrics: dict[str, Any]) -> None:
     """Report one row of metrics from inside a Tune trial."""
     from ray import tune

@@ -22,18 +22,21 @@ SHOWN = ("eval/success_rate", "eval/integral_force_Ns", "eval/execution_time_s")
 
 
 def sensitivity(spec: SweepSpec, rows: list[dict[str, Any]], path: str | Path) -> Path:
-    """One column per swept parameter, one row per metric (the ranked one, then success, F_i and t_e)."""
+    """One column per swept parameter, one row per metric (the ranked one, then success, F_i and t_e); in a
+    one-at-a-time sweep each column shows the points where only its parameter moved (and the base point)."""
     metrics = list(dict.fromkeys([spec.metric, *SHOWN]))
     params = list(spec.parameters)
     done = [r for r in rows if r["status"] == "finished"]
     fig, axes = plt.subplots(len(metrics), len(params), figsize=(3.2 * len(params) + 0.6, 2.4 * len(metrics)),
                              squeeze=False, sharex="col")
+    base = spec.baseline() if spec.search == "one-at-a-time" else None
     for j, p in enumerate(params):
-        values = np.array([float(r["config"][p]) for r in done])
+        mine = done if base is None else [r for r in done if all(r["config"][q] == base[q] for q in params if q != p)]
+        values = np.array([float(r["config"][p]) for r in mine])
         log = bool(len(values)) and values.min() > 0 and values.max() / values.min() >= 8
         for i, m in enumerate(metrics):
             ax = axes[i, j]
-            y = np.array([np.nan if r["metrics"].get(m) is None else r["metrics"][m] for r in done], dtype=float)
+            y = np.array([np.nan if r["metrics"].get(m) is None else r["metrics"][m] for r in mine], dtype=float)
             ax.plot(values, y, "o", color="#4a6fa5", alpha=0.55, ms=4, label="one seed")
             xs = np.unique(values)
             if len(xs) <= 12:  # grid-like: the median at each value

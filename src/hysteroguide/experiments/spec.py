@@ -8,8 +8,11 @@
     seeds = [0, 1, 2]                    # every point runs each seed
     metric = "eval/success_rate"         # what the plots and the search rank by (TRIAL_METRICS)
     mode = "max"                         # optional: max / min (default: the metric's natural direction)
-    search = "grid"                      # grid (lists only) or random (ranges drawn with a seeded generator,
-                                         # crossed with the grid axes)
+    search = "grid"                      # grid: the product of the lists; one-at-a-time: each list varied
+                                         # alone, the others at their base value, plus the base point (a
+                                         # sensitivity study: 1 + sum of the lists' lengths points, not their
+                                         # product); random: ranges drawn with a seeded generator, crossed with
+                                         # the grid axes
     samples = 8                          # points drawn from the ranges (random)
     sampler_seed = 0                     # the draws of random
     eval_episodes = 5                    # the final deterministic evaluation of each trial's policy
@@ -45,7 +48,8 @@ from ..anatomy import AnatomyError, AnatomyParams
 from ..envs.config import EnvConfig, RewardWeights
 
 NAMESPACES = ("reward", "sac", "schedule", "env", "anatomy")
-SEARCHES = ("grid", "random")
+SEARCHES = ("grid", "one-at-a-time", "random")
+LIST_SEARCHES = ("grid", "one-at-a-time")
 # the final metrics of a trial (experiments.trial.final_metrics) and the direction that is better
 TRIAL_METRICS = {"eval/success_rate": "max", "eval/max_force_N": "min", "eval/integral_force_Ns": "min",
                  "eval/execution_time_s": "min", "eval/force_fft": "min", "eval/mean_return": "max"}
@@ -142,6 +146,12 @@ class SweepSpec:
 
     def points(self) -> list[dict[str, Any]]:
         """The parameter values of every point: the grid's product, crossed (random) with ``samples`` draws."""
+        if self.search == "one-at-a-time":
+            base = self.baseline()
+            points = [dict(base)]
+            for key, values in self.grid_axes.items():
+                points += [{**base, key: v} for v in values if v != base[key]]
+            return points
         grid = self.points_grid()
         if self.search == "grid":
             return grid
@@ -150,6 +160,19 @@ class SweepSpec:
         for _ in range(self.samples):
             draw = {k: r.draw(rng) for k, r in sorted(self.ranges.items())}
             out += [{**g, **draw} for g in grid]
+        return out
+
+    def baseline(self) -> dict[str, Any]:
+        """Each swept parameter's value when it is not swept: from [base], else the preset's or the default."""
+        out = {}
+        for key in self.parameters:
+            if key in self.base:
+                out[key] = self.base[key]
+                continue
+            namespace, name = key.split(".", 1)
+            source = {"reward": RewardWeights(), "env": EnvConfig(), "anatomy": AnatomyParams(),
+                      "sac": PRESETS[self.preset].sac, "schedule": PRESETS[self.preset].schedule}[namespace]
+            out[key] = getattr(source, name)
         return out
 
     def trials(self) -> list[TrialSpec]:
@@ -262,20 +285,20 @@ def parse_sweep(data: dict[str, Any], source: str = "sweep file") -> SweepSpec:
             raise SweepError(f"{source}: [{table}] must be a table of namespace.field = value")
         for key in raw:
             _check_key(source, table, key)
-    both = sorted(set(raw_params) & set(raw_base))
-    if both:
-        raise SweepError(f"{source}: {', '.join(both)} both swept in [parameters] and fixed in [base]")
     parameters = {k: _parse_parameter(source, k, v) for k, v in raw_params.items()}
     has_ranges = any(isinstance(v, Range) for v in parameters.values())
     search = data.get("search", "random" if has_ranges else "grid")
     if search not in SEARCHES:
         raise SweepError(f"{source}: search={search!r} must be one of {', '.join(SEARCHES)}")
-    if search == "grid" and has_ranges:
-        raise SweepError(f"{source}: search = \"grid\" takes lists only; a range needs search = \"random\"")
-    samples = data.get("samples", 1 if search == "grid" else 8)
+    both = sorted(set(raw_params) & set(raw_base))
+    if both and search != "one-at-a-time":  # there [base] holds the value a parameter keeps while others move
+        raise SweepError(f"{source}: {', '.join(both)} both swept in [parameters] and fixed in [base]")
+    if search in LIST_SEARCHES and has_ranges:
+        raise SweepError(f"{source}: search = {search!r} takes lists only; a range needs search = \"random\"")
+    samples = data.get("samples", 1 if search in LIST_SEARCHES else 8)
     if not isinstance(samples, int) or isinstance(samples, bool) or not 1 <= samples <= 100_000:
         raise SweepError(f"{source}: samples={samples!r} must be an integer in [1, 100000]")
-    if search != "grid" and not has_ranges:
+    if search == "random" and not has_ranges:
         raise SweepError(f"{source}: search = {search!r} needs at least one range {{ low, high }} in [parameters]")
     sampler_seed = data.get("sampler_seed", 0)
     if not isinstance(sampler_seed, int) or isinstance(sampler_seed, bool) or sampler_seed < 0:

@@ -65,7 +65,7 @@ def _tune_trial(config: dict[str, Any]) -> None:
     def forward(row: dict[str, Any]) -> None:
         _ray.report({k: v for k, v in row.items() if isinstance(v, int | float) and not isinstance(v, bool)})
 
-    final = run_trial(trial, root / trial.id, report=forward)
+    final = run_trial(trial, root / trial.id, report=forward, where={"ray_node": _ray.node_id()})
     _ray.report({**final["metrics"], "trial/finished": 1, "trial/episodes": final["episodes"]})
 
 
@@ -182,7 +182,8 @@ def trial_rows(out: Path, trials: list[TrialSpec]) -> list[dict[str, Any]]:
             status = "unfinished"
         row: dict[str, Any] = {"id": t.id, "point": t.point, "seed": t.seed, "config": t.values, "status": status,
                                "metrics": (final or {}).get("metrics", {})}
-        for key in ("episodes", "env_steps", "updates", "train_s", "trial_s", "stopped_early", "budget_stopped"):
+        for key in ("episodes", "env_steps", "updates", "train_s", "trial_s", "stopped_early", "budget_stopped",
+                    "host", "ray_node"):
             row[key] = (final or {}).get(key)
         if status == "error":
             row["error"] = _error_line(out / t.id)

@@ -16,6 +16,7 @@ from __future__ import annotations
 import json
 import math
 import shutil
+import socket
 import time
 from collections.abc import Callable
 from pathlib import Path
@@ -48,11 +49,12 @@ def final_metrics(evaluation: Any) -> dict[str, float]:
     return {k: float(v) if v is not None and math.isfinite(v) else None for k, v in out.items()}
 
 
-def run_trial(trial: TrialSpec, trial_dir: str | Path, *,
-              report: Callable[[dict[str, Any]], None] | None = None) -> dict[str, Any]:
+def run_trial(trial: TrialSpec, trial_dir: str | Path, *, report: Callable[[dict[str, Any]], None] | None = None,
+              where: dict[str, Any] | None = None) -> dict[str, Any]:
     """Train and evaluate ``trial`` in ``trial_dir``; returns (and writes) the ``final.json`` content.
 
-    ``report(row)`` gets each episode's metrics row (a sweep forwards it to Ray Tune).
+    ``report(row)`` gets each episode's metrics row (a sweep forwards it to Ray Tune); ``where`` (e.g. the Ray
+    node) is recorded in ``final.json`` as it is.
     """
     import torch
 
@@ -97,7 +99,8 @@ def run_trial(trial: TrialSpec, trial_dir: str | Path, *,
     final = {"id": trial.id, "point": trial.point, "seed": trial.seed, "values": trial.values,
              "metrics": final_metrics(evaluation), "episodes": result.episodes, "env_steps": result.env_steps,
              "updates": result.updates, "train_s": result.elapsed_s, "stopped_early": result.stopped_early,
-             "budget_stopped": stopped["budget"], "trial_s": time.perf_counter() - t0}
+             "budget_stopped": stopped["budget"], "trial_s": time.perf_counter() - t0,
+             "host": socket.gethostname(), **(where or {})}
     write_json(trial_dir / FINAL_FILE, final)
     return final
 
