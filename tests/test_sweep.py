@@ -252,3 +252,36 @@ def test_an_interrupted_sweep_resumes_with_the_same_results(local_ray, small_dem
     cfg2.write_text(sweep_toml(root, episodes=4))
     res = runner.invoke(app, ["sweep", "--config", str(cfg2), "--out", str(out), "--resume"])
     assert res.exit_code == 2 and "another file" in res.output
+
+
+@needs_ray
+def test_an_optuna_search_proposes_points_within_the_space(local_ray, small_demos, tmp_path):
+    root, _ = small_demos
+    cfg = tmp_path / "opt.toml"
+    cfg.write_text(sweep_toml(root, episodes=1).replace(
+        '"reward.force" = [1.0, 4.0]', '"reward.force" = [1.0, 4.0]\n"reward.time" = { low = 0.025, high = 0.4, '
+        'log = true }').replace("seeds = [0, 1]", 'seeds = [0]\nsearch = "optuna"\nsamples = 2'))
+    out = tmp_path / "sweep"
+    res = runner.invoke(app, ["sweep", "--config", str(cfg), "--out", str(out)])
+    assert res.exit_code == 0, res.output
+    data = json.loads((out / "sweep.json").read_text())
+    assert data["complete"] and data["n_trials"] == 2 and len(data["points"]) == 2
+    for t in data["trials"]:
+        assert t["id"].startswith("o-") and t["id"].endswith("/s0") and t["status"] == "finished"
+        assert t["config"]["reward.force"] in (1.0, 4.0) and 0.025 <= t["config"]["reward.time"] <= 0.4
+        assert (out / t["id"] / "run" / "policy.pt").is_file()
+    assert (out / "sensitivity.png").is_file() and not (out / "heatmap.png").exists()
+
+
+def test_the_heat_map_shows_the_median_of_each_cell(tmp_path):
+    """Two grid parameters: each cell is the median over its seeds (rows made up here to test the figure)."""
+    from PIL import Image
+
+    from hysteroguide.experiments.plots import heatmap
+
+    spec = parse_sweep({"seeds": [0, 1], "parameters": {"reward.force": [1.0, 4.0], "reward.time": [0.1, 0.2]}})
+    rows = [{"point": t.point, "seed": t.seed, "config": t.values, "status": "finished",
+             "metrics": {m: t.values["reward.force"] * 0.1 for m in TRIAL_METRICS}} for t in spec.trials()]
+    path = heatmap(spec, rows, tmp_path / "h.png")
+    img = np.asarray(Image.open(path).convert("RGB"), dtype=float)
+    assert img.shape[0] > 100 and img.std() > 20  # a drawn figure, two colours of cells at least

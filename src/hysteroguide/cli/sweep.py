@@ -80,7 +80,8 @@ def _print_points(summary: dict) -> None:
     for p in summary["points"]:
         m = p["metrics"][metric]
         fi, te = p["metrics"]["eval/integral_force_Ns"], p["metrics"]["eval/execution_time_s"]
-        cfg = ", ".join(f"{k}={v:g}" if isinstance(v, float) else f"{k}={v}" for k, v in p["config"].items()) or "-"
+        cfg = ", ".join(f"{k.split('.')[-1]}={v:.4g}" if isinstance(v, float) else f"{k.split('.')[-1]}={v}"
+                        for k, v in p["config"].items()) or "-"
         table.add_row(f"{p['point']}{' *' if p['point'] == best else ''}", cfg, f"{p['n_finished']}/{p['n_seeds']}",
                       "-" if m is None else f"{m['median']:.3g}",
                       "-" if m is None else f"{m['mean']:.3g} [{m['ci95_low']:.3g}, {m['ci95_high']:.3g}]",

@@ -2,7 +2,7 @@
 
 Ray's API moves (``tune.track.log`` → ``session.report`` → ``train.report`` → ``tune.report``; see
 STYLE-new-rooms.md §3), so the rest of the package calls :func:`connect`, :func:`report`, :func:`remote` and
-:func:`tuner` and never names a Ray symbol. Pinned in the ``ray`` extra (``ray[tune]>=2.60,<2.62``).
+:func:`tuner` and never names a Ray symbol. Pinned in the ``ray`` extra (``ray[tune]>=2.60,<2.62``, ``optuna>=4``).
 
 Network safety (stack-notes.md, "Ray"): on Linux Ray binds its gRPC ports on every interface by default. With
 ``RAY_ENABLE_WINDOWS_OR_OSX_CLUSTER=0`` in the environment before the first ``import ray`` a local instance kept
@@ -17,7 +17,7 @@ import os
 from collections.abc import Callable
 from typing import Any
 
-INSTALL_HINT = "pip install 'hysteroguide[ray]'  (ray[tune])"
+INSTALL_HINT = "pip install 'hysteroguide[ray]'  (ray[tune] and optuna)"
 
 
 class RayUnavailable(RuntimeError):
@@ -138,4 +138,58 @@ def run_tune(fn: Callable[[dict[str, Any]], None], configs: list[dict[str, Any]]
             run_config=tune.RunConfig(storage_path=parent, name=name, verbose=0,
                                       failure_config=tune.FailureConfig(max_failures=0)),
         )
+    tuner.fit()
+
+
+def trial_id() -> str:
+    """The id of the Tune trial this process runs (inside a trainable)."""
+    from ray import tune
+
+    return str(tune.get_context().get_trial_id())
+
+
+def run_tune_search(fn: Callable[[dict[str, Any]], None], space: dict[str, tuple], constants: dict[str, Any], *,
+                    experiment_dir: str, metric: str, mode: str, samples: int, seed: int,
+                    max_concurrent: int | None, resume: bool) -> None:
+    """``samples`` Tune trials whose parameters Optuna's TPE sampler (seeded) proposes from the results so far.
+
+    ``space``: name -> ("choice", values) | ("uniform", low, high) | ("loguniform", low, high) | ("randint", low,
+    high) | ("lograndint", low, high) (integer bounds inclusive); ``constants`` are passed to every trial as they
+    are. Each trial reports ``metric`` last; its folder is ``o-<trial id>``."""
+    ray_module()
+    from ray import tune
+
+    try:
+        from optuna.samplers import TPESampler
+        from ray.tune.search import ConcurrencyLimiter
+        from ray.tune.search.optuna import OptunaSearch
+    except ImportError as exc:
+        raise RayUnavailable(f"search = \"optuna\" needs optuna ({exc.name}): {INSTALL_HINT}") from None
+    trainable = tune.with_resources(fn, {"cpu": 1})
+    if resume:
+        if not tune.Tuner.can_restore(experiment_dir):
+            raise RayUnavailable(f"--resume: {experiment_dir} holds no Ray Tune experiment to resume")
+        tuner = tune.Tuner.restore(experiment_dir, trainable=trainable, resume_unfinished=True, resume_errored=True)
+        tuner.fit()
+        return
+    domains = {}
+    for name, (kind, *args) in space.items():
+        if kind == "choice":
+            domains[name] = tune.choice(list(args[0]))
+        elif kind in ("randint", "lograndint"):
+            domains[name] = getattr(tune, kind)(args[0], args[1] + 1)  # Tune's upper bound is exclusive
+        else:
+            domains[name] = getattr(tune, kind)(args[0], args[1])
+    searcher = OptunaSearch(sampler=TPESampler(seed=seed), metric=metric, mode=mode)
+    if max_concurrent:
+        searcher = ConcurrencyLimiter(searcher, max_concurrent=max_concurrent)
+    parent, name = os.path.split(os.path.abspath(experiment_dir))
+    tuner = tune.Tuner(
+        trainable,
+        param_space={**domains, **constants},
+        tune_config=tune.TuneConfig(search_alg=searcher, num_samples=samples, metric=metric, mode=mode,
+                                    reuse_actors=True, trial_dirname_creator=lambda trial: f"o-{trial.trial_id}"),
+        run_config=tune.RunConfig(storage_path=parent, name=name, verbose=0,
+                                  failure_config=tune.FailureConfig(max_failures=0)),
+    )
     tuner.fit()

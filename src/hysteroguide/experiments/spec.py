@@ -12,9 +12,11 @@
                                          # alone, the others at their base value, plus the base point (a
                                          # sensitivity study: 1 + sum of the lists' lengths points, not their
                                          # product); random: ranges drawn with a seeded generator, crossed with
-                                         # the grid axes
-    samples = 8                          # points drawn from the ranges (random)
-    sampler_seed = 0                     # the draws of random
+                                         # the grid axes; optuna: Optuna's TPE sampler proposes each point from
+                                         # the results so far (lists are categorical), every seed of a point
+                                         # runs in one Tune trial and the search ranks their mean
+    samples = 8                          # points drawn from the ranges (random, optuna)
+    sampler_seed = 0                     # the draws of random and optuna
     eval_episodes = 5                    # the final deterministic evaluation of each trial's policy
     demos = "path/to/demos"              # optional: a demo dataset; default: each anatomy's synthetic cohort
     [parameters]
@@ -48,7 +50,7 @@ from ..anatomy import AnatomyError, AnatomyParams
 from ..envs.config import EnvConfig, RewardWeights
 
 NAMESPACES = ("reward", "sac", "schedule", "env", "anatomy")
-SEARCHES = ("grid", "one-at-a-time", "random")
+SEARCHES = ("grid", "one-at-a-time", "random", "optuna")
 LIST_SEARCHES = ("grid", "one-at-a-time")
 # the final metrics of a trial (experiments.trial.final_metrics) and the direction that is better
 TRIAL_METRICS = {"eval/success_rate": "max", "eval/max_force_N": "min", "eval/integral_force_Ns": "min",
@@ -175,6 +177,14 @@ class SweepSpec:
             out[key] = getattr(source, name)
         return out
 
+    def check_extremes(self) -> None:
+        """Optuna proposes points as it goes: validate every parameter at each of its extreme values (the others
+        at their first), so a bad bound stops the sweep before it starts."""
+        first = {k: (v[0] if isinstance(v, tuple) else v.low) for k, v in self.parameters.items()}
+        for key, v in self.parameters.items():
+            for value in (v if isinstance(v, tuple) else (v.low, v.high)):
+                self.trial(0, {**first, key: value}, self.seeds[0])
+
     def trials(self) -> list[TrialSpec]:
         """Every (point, seed) as a resolved :class:`TrialSpec` (raises :class:`SweepError` on a bad value)."""
         return [self.trial(i, values, seed) for i, values in enumerate(self.points()) for seed in self.seeds]
@@ -197,7 +207,7 @@ class SweepSpec:
                          demos=self.demos)
 
     def to_dict(self) -> dict[str, Any]:
-        params = {k: (list(v) if isinstance(v, tuple) else dataclasses.asdict(v)) for k, v in self.parameters.items()}
+        params = {k: (list(v) if isinstance(v, tuple) else _range_dict(v)) for k, v in self.parameters.items()}
         return {"format": SPEC_FORMAT, "preset": self.preset, "episodes": self.episodes, "seeds": list(self.seeds),
                 "metric": self.metric, "mode": self.mode, "search": self.search, "samples": self.samples,
                 "sampler_seed": self.sampler_seed, "eval_episodes": self.eval_episodes, "minutes": self.minutes,
@@ -206,6 +216,11 @@ class SweepSpec:
     def fingerprint(self) -> str:
         """A hash of everything that defines the sweep (a resume must find the same)."""
         return hashlib.sha256(json.dumps(self.to_dict(), sort_keys=True).encode()).hexdigest()[:16]
+
+
+def _range_dict(r: Range) -> dict[str, Any]:
+    cast = int if r.integer else float
+    return {"low": cast(r.low), "high": cast(r.high), "log": r.log}
 
 
 def _section(settings: dict[str, Any], namespace: str) -> dict[str, Any]:
@@ -248,12 +263,14 @@ def _parse_parameter(source: str, key: str, value: Any) -> tuple[Any, ...] | Ran
         if not (_is_number(lo) and _is_number(hi) and lo < hi) or not isinstance(log, bool) or (log and lo <= 0):
             raise SweepError(f"{source}: [parameters] {key!r}: need numbers low < high (low > 0 when log = true); "
                              f"got low={lo!r}, high={hi!r}, log={log!r}")
-        return Range(float(lo), float(hi), log, isinstance(lo, int) and isinstance(hi, int))
+        integer = isinstance(lo, int) and isinstance(hi, int)
+        return Range(lo if integer else float(lo), hi if integer else float(hi), log, integer)
     raise SweepError(f"{source}: [parameters] {key!r} must be a list (grid axis) or a range table, not {value!r}")
 
 
 def parse_sweep(data: dict[str, Any], source: str = "sweep file") -> SweepSpec:
     """A :class:`SweepSpec` from the file's parsed TOML (every trial resolved once, to validate it)."""
+    data = {k: v for k, v in data.items() if k != "format"}  # SweepSpec.to_dict() reads back
     unknown = sorted(set(data) - set(TOP_KEYS))
     if unknown:
         raise SweepError(f"{source}: unknown key(s) {', '.join(unknown)}; allowed: {', '.join(TOP_KEYS)}")
@@ -300,6 +317,8 @@ def parse_sweep(data: dict[str, Any], source: str = "sweep file") -> SweepSpec:
         raise SweepError(f"{source}: samples={samples!r} must be an integer in [1, 100000]")
     if search == "random" and not has_ranges:
         raise SweepError(f"{source}: search = {search!r} needs at least one range {{ low, high }} in [parameters]")
+    if search == "optuna" and not parameters:
+        raise SweepError(f"{source}: search = \"optuna\" needs at least one parameter in [parameters]")
     sampler_seed = data.get("sampler_seed", 0)
     if not isinstance(sampler_seed, int) or isinstance(sampler_seed, bool) or sampler_seed < 0:
         raise SweepError(f"{source}: sampler_seed={sampler_seed!r} must be an integer >= 0")
@@ -312,7 +331,10 @@ def parse_sweep(data: dict[str, Any], source: str = "sweep file") -> SweepSpec:
                      samples=samples, sampler_seed=sampler_seed, eval_episodes=eval_episodes,
                      minutes=float(minutes) if minutes is not None else None, demos=demos, parameters=parameters,
                      base=dict(raw_base), source=source)
-    spec.trials()  # every value validated now
+    if search == "optuna":
+        spec.check_extremes()
+    else:
+        spec.trials()  # every value validated now
     return spec
 
 

@@ -20,7 +20,9 @@ Tune requires of a local ``storage_path`` across nodes.
 from __future__ import annotations
 
 import csv
+import dataclasses
 import io
+import json
 import threading
 import time
 from collections.abc import Callable
@@ -49,7 +51,7 @@ class SweepResult:
 
     @property
     def complete(self) -> bool:
-        return all(t["status"] == "finished" for t in self.trials)
+        return bool(self.summary["complete"])
 
     @property
     def n_finished(self) -> int:
@@ -67,6 +69,56 @@ def _tune_trial(config: dict[str, Any]) -> None:
 
     final = run_trial(trial, root / trial.id, report=forward, where={"ray_node": _ray.node_id()})
     _ray.report({**final["metrics"], "trial/finished": 1, "trial/episodes": final["episodes"]})
+
+
+OPTUNA_SCORE = "sweep/score"  # what an Optuna trial reports last: the mean of the metric over its seeds
+
+
+def _tune_point(config: dict[str, Any]) -> None:
+    """The Ray Tune function trainable of an Optuna search: one proposed point, every seed in turn (a folder
+    ``o-<trial id>/s<seed>`` each), then the mean of the ranked metric over them."""
+    from .spec import parse_sweep
+
+    spec = parse_sweep(config["sweep"], source=config["source"])
+    values = {key: config[safe] for safe, key in config["names"].items()}
+    root, folder = Path(config["root"]), f"o-{_ray.trial_id()}"
+    scores = []
+    for seed in spec.seeds:
+        trial = dataclasses.replace(spec.trial(-1, values, seed), id=f"{folder}/s{seed}")
+        final = run_trial(trial, root / trial.id, where={"ray_node": _ray.node_id()})
+        scores.append(final["metrics"][spec.metric])
+    defined = [x for x in scores if x is not None]
+    _ray.report({OPTUNA_SCORE: float(np.mean(defined)) if defined else float("nan"), "trial/finished": 1})
+
+
+def _optuna_space(spec: SweepSpec) -> tuple[dict[str, tuple], dict[str, str]]:
+    space, names = {}, {}
+    for i, (key, v) in enumerate(spec.parameters.items()):
+        safe = f"p{i}"  # Tune flattens nested keys on '/', Optuna names on '.': plain names, mapped back
+        names[safe] = key
+        if isinstance(v, tuple):
+            space[safe] = ("choice", list(v))
+        elif v.integer:
+            space[safe] = ("lograndint" if v.log else "randint", v.low, v.high)
+        else:
+            space[safe] = ("loguniform" if v.log else "uniform", v.low, v.high)
+    return space, names
+
+
+def optuna_trials(out: Path, spec: SweepSpec) -> list[TrialSpec]:
+    """The trials an Optuna search has started so far (from their ``trial.json``), points numbered in the order
+    they began."""
+    from .trial import TRIAL_FILE
+
+    folders = sorted((p for p in out.glob("o-*") if p.is_dir()),
+                     key=lambda p: min((q.stat().st_mtime_ns for q in p.glob(f"s*/{TRIAL_FILE}")), default=0))
+    trials = []
+    for point, folder in enumerate(folders):
+        for seed in spec.seeds:
+            path = folder / f"s{seed}" / TRIAL_FILE
+            if path.is_file():
+                trials.append(dataclasses.replace(TrialSpec.from_dict(json.loads(path.read_text())), point=point))
+    return trials
 
 
 def check_out(out: Path, spec_text: str, resume: bool) -> None:
@@ -110,8 +162,6 @@ def prepare(trials: list[TrialSpec], progress: Callable[[str, int, int], None] |
 
 
 def json_key(d: dict[str, Any]) -> str:
-    import json
-
     return json.dumps(d, sort_keys=True)
 
 
@@ -121,23 +171,38 @@ def run_sweep(spec: SweepSpec, spec_text: str, out: str | Path, *, address: str 
     """Run (or resume) the sweep into ``out``; returns every trial's status and metrics (also written)."""
     out = Path(out).resolve()
     check_out(out, spec_text, resume)
-    trials = spec.trials()
-    prepare(trials, progress)
+    optuna = spec.search == "optuna"
+    trials = spec.trials() if not optuna else []
+    if optuna:  # what the proposals can touch: the anatomies of every list value (ranges stay off anatomy meshes)
+        prepare([spec.trial(0, {k: (v[0] if isinstance(v, tuple) else v.low) for k, v in spec.parameters.items()},
+                            spec.seeds[0])], progress)
+    else:
+        prepare(trials, progress)
     out.mkdir(parents=True, exist_ok=True)
     if not resume:
         write_text(out / SWEEP_FILE, spec_text)
     t0 = time.perf_counter()
     with _ray.connect(address) as connection:
-        configs = [{**t.as_dict(), "root": str(out)} for t in trials]
-        watcher = _Watcher(out, trials, progress)
+        watcher = _Watcher(out, spec, trials, progress)
         watcher.start()
         try:
-            _ray.run_tune(_tune_trial, configs, experiment_dir=str(out), dirname=lambda c: c["id"],
-                          max_concurrent=max_concurrent, resume=resume)
+            if optuna:
+                space, names = _optuna_space(spec)
+                _ray.run_tune_search(_tune_point, space, {"names": names, "sweep": spec.to_dict(),
+                                                          "source": spec.source, "root": str(out)},
+                                     experiment_dir=str(out), metric=OPTUNA_SCORE, mode=spec.mode,
+                                     samples=spec.samples, seed=spec.sampler_seed, max_concurrent=max_concurrent,
+                                     resume=resume)
+            else:
+                configs = [{**t.as_dict(), "root": str(out)} for t in trials]
+                _ray.run_tune(_tune_trial, configs, experiment_dir=str(out), dirname=lambda c: c["id"],
+                              max_concurrent=max_concurrent, resume=resume)
         finally:
             watcher.stop()
         cpus = connection.cpus
     wall_s = time.perf_counter() - t0
+    if optuna:
+        trials = optuna_trials(out, spec)
     return write_results(spec, out, trials, wall_s=wall_s,
                          ray={"address": connection.address, "cpus": cpus, "max_concurrent": max_concurrent})
 
@@ -146,8 +211,10 @@ class _Watcher:
     """Calls ``progress("trials", finished, total)`` as trials write their ``final.json`` (a thread polling the
     folder: nothing of it is pickled into Tune's state)."""
 
-    def __init__(self, out: Path, trials: list[TrialSpec], progress: Callable[[str, int, int], None] | None) -> None:
-        self.out, self.trials, self.progress = out, trials, progress
+    def __init__(self, out: Path, spec: SweepSpec, trials: list[TrialSpec],
+                 progress: Callable[[str, int, int], None] | None) -> None:
+        self.out, self.spec, self.trials, self.progress = out, spec, trials, progress
+        self.total = len(trials) or spec.samples * len(spec.seeds)
         self._stop = threading.Event()
         self._thread = threading.Thread(target=self._run, daemon=True)
 
@@ -155,10 +222,13 @@ class _Watcher:
         if self.progress is not None:
             self._thread.start()
 
+    def _done(self) -> int:
+        trials = self.trials or optuna_trials(self.out, self.spec)
+        return sum(read_final(self.out / t.id) is not None for t in trials)
+
     def _run(self) -> None:
         while True:
-            done = sum(read_final(self.out / t.id) is not None for t in self.trials)
-            self.progress("trials", done, len(self.trials))
+            self.progress("trials", self._done(), self.total)
             if self._stop.wait(1.0):
                 return
 
@@ -166,8 +236,7 @@ class _Watcher:
         self._stop.set()
         if self._thread.is_alive():
             self._thread.join()
-            done = sum(read_final(self.out / t.id) is not None for t in self.trials)
-            self.progress("trials", done, len(self.trials))
+            self.progress("trials", self._done(), self.total)
 
 
 def trial_rows(out: Path, trials: list[TrialSpec]) -> list[dict[str, Any]]:
@@ -241,10 +310,11 @@ def write_results(spec: SweepSpec, out: Path, trials: list[TrialSpec], *, wall_s
     if scored:
         sign = 1.0 if spec.mode == "max" else -1.0
         best = max(scored, key=lambda p: sign * p["metrics"][spec.metric]["median"])
+    n_trials = len(rows) if spec.search != "optuna" else spec.samples * len(spec.seeds)
+    n_finished = sum(r["status"] == "finished" for r in rows)
     summary = {"format": SWEEP_FORMAT, "spec": spec.to_dict(), "fingerprint": spec.fingerprint(),
-               "metric": spec.metric, "mode": spec.mode, "n_trials": len(rows),
-               "n_finished": sum(r["status"] == "finished" for r in rows),
-               "complete": all(r["status"] == "finished" for r in rows), "wall_s": wall_s, "ray": ray,
+               "metric": spec.metric, "mode": spec.mode, "n_trials": n_trials, "n_finished": n_finished,
+               "complete": n_finished == n_trials, "wall_s": wall_s, "ray": ray,
                "trials": rows, "points": points, "best": best}
     write_json(out / SWEEP_JSON, summary)
     write_text(out / SWEEP_CSV, _csv(spec, rows))
@@ -252,7 +322,7 @@ def write_results(spec: SweepSpec, out: Path, trials: list[TrialSpec], *, wall_s
 
     if any(r["status"] == "finished" for r in rows) and spec.parameters:
         sensitivity(spec, rows, out / "sensitivity.png")
-        if len(spec.grid_axes) == 2 and not spec.ranges:
+        if len(spec.grid_axes) == 2 and not spec.ranges and spec.search == "grid":
             heatmap(spec, rows, out / "heatmap.png")
     return SweepResult(out, rows, summary, wall_s)
 
