@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+from contextlib import nullcontext
 from pathlib import Path
 from typing import Annotated
 
@@ -9,6 +10,7 @@ import typer
 from rich.table import Table
 
 from ._common import AnatomyOpt, OutOpt, SetOpt, build, console, fail, load_params, prepare_out, progress_bar
+from .evaluate import AddressOpt, check_address, rollouts
 
 demos_app = typer.Typer(no_args_is_help=True, help="Expert demonstration datasets (the synthetic cohort).")
 
@@ -21,8 +23,11 @@ def demos_generate(
     seed: Annotated[int, typer.Option(help="Cohort seed (trial-to-trial variability).")] = 0,
     anatomy: AnatomyOpt = None,
     set_: SetOpt = None,
-    workers: Annotated[int, typer.Option(help="Worker processes (0: one per core, at most 2).")] = 0,
+    workers: Annotated[int, typer.Option(help="Worker processes (0: one per core, at most 2); with --address at "
+                                              "most this many Ray tasks at once (0: one per CPU of the instance)."
+                                         )] = 0,
     json_path: Annotated[Path | None, typer.Option("--json", help="Write the cohort summary here.")] = None,
+    address: AddressOpt = None,
 ) -> None:
     """Run the synthetic expert cohort and write a Minari dataset plus every trial's Trajectory."""
     if not 1 <= experts <= 5:
@@ -31,6 +36,7 @@ def demos_generate(
         fail(f"--trials {trials} must be in [1, 100]")
     if workers < 0:
         fail(f"--workers {workers} must be >= 0")
+    check_address(address)
     params = load_params(anatomy, set_)
     from ..datasets import DEFAULT_DATASET_ID, dataset_dir
 
@@ -40,7 +46,8 @@ def demos_generate(
     from ..experts.generate import generate_demos
 
     build(params)
-    with progress_bar() as bar:
+    # without --address the cohort keeps its own process pool (--workers); with it the trials are Ray tasks
+    with rollouts(address, workers) if address is not None else nullcontext() as mapper, progress_bar() as bar:
         task = bar.add_task("expert trials", total=experts * trials)
 
         def tick(episode) -> None:
@@ -48,7 +55,7 @@ def demos_generate(
                                                     f"{episode.outcome}")
 
         report = generate_demos(out, n_experts=experts, n_trials=trials, seed=seed, anatomy=params,
-                                workers=workers or None, progress=tick)
+                                workers=workers or None, progress=tick, mapper=mapper)
     _print_cohort(report)
     from .._io import write_json
 

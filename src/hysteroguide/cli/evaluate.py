@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+from collections.abc import Iterator
+from contextlib import ExitStack, contextmanager
 from pathlib import Path
 from typing import Annotated
 
@@ -10,6 +12,39 @@ from rich.table import Table
 
 from ..anatomy import AnatomyError, AnatomyParams
 from ._common import AnatomyOpt, OutOpt, SetOpt, console, fail, load_params, progress_bar
+
+AddressOpt = Annotated[str | None, typer.Option(
+    "--address", help="Run the episodes as Ray tasks on this Ray instance: 'local' starts a loopback-only one "
+                      "(--workers CPUs, default all cores), 'auto' or HOST:PORT joins a running cluster (hysteroguide "
+                      "installed on every node). Needs the ray extra; the results equal the serial run's. Without "
+                      "it, --workers runs a process pool on this machine.")]
+EpisodeWorkersOpt = Annotated[int, typer.Option(
+    help="Episodes at once: 0 or 1 one after another in this process; N > 1 a pool of N processes, or with "
+         "--address at most N Ray tasks (0: one per CPU of the instance). The results are the same either way.")]
+
+
+def check_address(address: str | None) -> None:
+    """A one-line error (exit 2) when ``--address`` is given and Ray is not installed."""
+    from ..experiments import INSTALL_HINT, ray_available
+
+    if address is not None and not ray_available():
+        fail(f"--address {address}: Ray is not installed: {INSTALL_HINT}")
+
+
+@contextmanager
+def rollouts(address: str | None, workers: int) -> Iterator:
+    """The episode mapper of ``--address``/``--workers`` (None: serial, in this process), connected for the
+    ``with`` block; a missing or unreachable Ray is a one-line error (exit 2)."""
+    from ..experiments import RayUnavailable
+    from ..experiments.rollouts import rollout_mapper
+
+    check_address(address)
+    with ExitStack() as stack:
+        try:
+            mapper = stack.enter_context(rollout_mapper(address, workers))
+        except RayUnavailable as exc:
+            fail(str(exc) if str(exc).startswith("--address") else f"--address {address}: {exc}")
+        yield mapper
 
 
 def play(
@@ -21,9 +56,13 @@ def play(
                                                     "trace here (.gif, or .mp4 with ffmpeg).")] = None,
     anatomy: AnatomyOpt = None,
     set_: SetOpt = None,
+    workers: EpisodeWorkersOpt = 0,
+    address: AddressOpt = None,
 ) -> None:
     """Run a trained policy deterministically; print its success rate and the paper's four metrics."""
     recorders = []
+    if video is not None and (workers > 1 or address is not None):
+        fail("--video records the first episode in this process: leave out --workers and --address")
     if video is not None:
         from ..envs.frames import EndoscopeRecorder
         from ..report.video import video_path_problem
@@ -37,7 +76,8 @@ def play(
             recorders.append(EndoscopeRecorder(env, episodes=1))
             return recorders[-1]
 
-    ev = _run_policy(policy, episodes, seed, anatomy, set_, wrap=record_first_episode if video else None)
+    ev = _run_policy(policy, episodes, seed, anatomy, set_, wrap=record_first_episode if video else None,
+                     workers=workers, address=address)
     if video is not None:
         from ..report.video import write_endoscope_video
 
@@ -63,10 +103,13 @@ def evaluate(
     json_path: Annotated[Path | None, typer.Option("--json", help="Also write the summary here.")] = None,
     anatomy: AnatomyOpt = None,
     set_: SetOpt = None,
+    workers: EpisodeWorkersOpt = 0,
+    address: AddressOpt = None,
 ) -> None:
     """Run a policy deterministically, keep every Trajectory, write per-episode and summary metrics."""
     if out.exists() and (not out.is_dir() or any(out.iterdir())):
         fail(f"--out {out}: already holds files; choose a new folder (nothing was changed)")
+    check_address(address)
     expert_metrics = None
     if experts is not None:
         from ..datasets import DatasetError, load_demos
@@ -78,7 +121,7 @@ def evaluate(
             fail(str(exc))
     from ..evaluation import compare_cohorts
 
-    ev = _run_policy(policy, episodes, seed, anatomy, set_)
+    ev = _run_policy(policy, episodes, seed, anatomy, set_, workers=workers, address=address)
     ev.save(out)
     summary = {"policy": str(policy), "seed": seed, **ev.summary()}
     _print_attempts(f"Policy {policy}: median ± SD over {episodes} episodes", summary)
@@ -122,9 +165,11 @@ def _check_camera(env) -> None:
 
 
 def _run_policy(policy: Path, episodes: int, seed: int, anatomy: Path | None, set_: list[str] | None, *,
-                wrap=None):
+                wrap=None, workers: int = 0, address: str | None = None):
     """Load ``policy`` (and its env, or the given anatomy) and run it deterministically with a progress bar;
-    ``wrap(env)`` may wrap the env first."""
+    ``wrap(env)`` may wrap the env first (serial runs only). ``workers``/``address``: see ``--workers``."""
+    import dataclasses
+
     import torch
 
     from ..evaluation import evaluate_policy
@@ -132,13 +177,18 @@ def _run_policy(policy: Path, episodes: int, seed: int, anatomy: Path | None, se
     torch.set_num_threads(1)
     if not 1 <= episodes <= 10_000:
         fail(f"--episodes {episodes} must be in [1, 10000]")
+    if workers < 0:
+        fail(f"--workers {workers} must be >= 0")
+    check_address(address)
     params = load_params(anatomy, set_) if (anatomy is not None or set_) else None
     pol, env = _load_policy_env(policy, params)
     if wrap is not None:
         env = wrap(env)
-    with progress_bar() as bar:
+    with rollouts(address, workers) as mapper, progress_bar() as bar:
+        if mapper is not None:
+            pol = dataclasses.replace(pol, critic=None)  # the actor is all an episode needs: less to ship per task
         task = bar.add_task("episodes", total=episodes)
-        return evaluate_policy(pol, env, episodes, seed=seed,
+        return evaluate_policy(pol, env, episodes, seed=seed, mapper=mapper,
                                progress=lambda i, o: bar.update(task, completed=i, description=o.outcome))
 
 

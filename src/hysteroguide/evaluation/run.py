@@ -1,7 +1,13 @@
-"""Run a policy for N episodes, keep every Trajectory, and summarise them with the paper's metrics."""
+"""Run a policy for N episodes, keep every Trajectory, and summarise them with the paper's metrics.
+
+Episodes run one after another on the given env, or, with a ``mapper`` (Ray tasks, a process pool), each on an
+env rebuilt from the env's settings in a worker; every episode starts with a reset seeded by
+:func:`evaluation_seed`, so both ways give the same :class:`Evaluation`.
+"""
 
 from __future__ import annotations
 
+import json
 from collections.abc import Callable
 from dataclasses import dataclass
 from pathlib import Path
@@ -12,6 +18,8 @@ import numpy as np
 
 from .._io import write_json
 from ..envs.rollout import EpisodeOutcome, run_episode
+from ..envs.settings import env_from_settings, env_settings
+from ..experts.trials import Mapper
 from ..metrics import AttemptMetrics, attempt_metrics, paper_summary
 
 
@@ -52,10 +60,18 @@ class Evaluation:
 
 
 def evaluate_policy(policy: Callable[[np.ndarray], np.ndarray], env: gym.Env, episodes: int, *, seed: int = 0,
-                    progress: Callable[[int, EpisodeOutcome], None] | None = None) -> Evaluation:
-    """``episodes`` episodes of ``policy`` on ``env``, reset with :func:`evaluation_seed` (seed, i)."""
+                    progress: Callable[[int, EpisodeOutcome], None] | None = None,
+                    mapper: Mapper | None = None) -> Evaluation:
+    """``episodes`` episodes of ``policy`` on ``env``, reset with :func:`evaluation_seed` (seed, i).
+
+    With ``mapper`` each episode runs as one job on an env rebuilt from :func:`env_settings` of ``env`` (which must
+    not be wrapped: wrappers do not travel) and ``policy`` must pickle; the result is the serial one, in episode
+    order. ``progress(episodes finished, outcome)`` is called as each episode ends.
+    """
     if episodes < 1:
         raise ValueError(f"episodes={episodes} must be >= 1")
+    if mapper is not None:
+        return _evaluate_mapped(policy, env, episodes, seed, progress, mapper)
     outcomes, metrics, seeds = [], [], []
     for i in range(episodes):
         s = evaluation_seed(seed, i)
@@ -66,3 +82,34 @@ def evaluate_policy(policy: Callable[[np.ndarray], np.ndarray], env: gym.Env, ep
         if progress is not None:
             progress(i + 1, o)
     return Evaluation(outcomes, metrics, seeds)
+
+
+def _evaluate_mapped(policy: Callable[[np.ndarray], np.ndarray], env: gym.Env, episodes: int, seed: int,
+                     progress: Callable[[int, EpisodeOutcome], None] | None, mapper: Mapper) -> Evaluation:
+    if env is not env.unwrapped:
+        raise ValueError(f"a mapped evaluation rebuilds the env from its settings; {env} is wrapped")
+    settings = env_settings(env)
+    seeds = [evaluation_seed(seed, i) for i in range(episodes)]
+    done: dict[int, tuple[EpisodeOutcome, AttemptMetrics]] = {}
+    for i, result in mapper(evaluation_episode, [(policy, settings, s) for s in seeds]):
+        done[i] = result
+        if progress is not None:
+            progress(len(done), result[0])
+    if sorted(done) != list(range(episodes)):
+        raise RuntimeError(f"the mapper returned episodes {sorted(done)}, not 0..{episodes - 1}")
+    return Evaluation([done[i][0] for i in range(episodes)], [done[i][1] for i in range(episodes)], seeds)
+
+
+_worker_env: tuple[str, gym.Env] | None = None
+
+
+def evaluation_episode(policy: Callable[[np.ndarray], np.ndarray], settings: dict[str, Any], seed: int
+                       ) -> tuple[EpisodeOutcome, AttemptMetrics]:
+    """One evaluation episode in a worker: on an env built from ``settings`` (kept for the worker's next episode
+    with the same settings), reset with ``seed``; its outcome and metrics."""
+    global _worker_env
+    key = json.dumps(settings, sort_keys=True)
+    if _worker_env is None or _worker_env[0] != key:
+        _worker_env = (key, env_from_settings(settings))
+    outcome = run_episode(_worker_env[1], policy, seed)
+    return outcome, attempt_metrics(outcome.trajectory)

@@ -20,7 +20,7 @@ from ..envs.cervical_passage import CervicalPassageEnv
 from ..metrics import attempt_metrics, paper_summary
 from ..physics.tissue import TissueModel
 from .cohort import EXPERTS
-from .trials import expert_config, run_cohort
+from .trials import Mapper, expert_config, run_cohort
 
 COHORT_CACHE_FORMAT = 4  # bumped when the env's rewards or observations change (2: the last checkpoint; 3: the
 # env config, hence the tissue model, in the key; 4: the experts' traits and the tissue model's parameters too)
@@ -52,10 +52,12 @@ def cohort_report(episodes: list[RecordedEpisode] | list) -> dict[str, Any]:
 
 def generate_demos(out: str | Path, *, n_experts: int = 5, n_trials: int = 5, seed: int = 0,
                    anatomy: AnatomyParams | None = None, workers: int | None = None,
-                   progress: Callable[[RecordedEpisode], None] | None = None) -> dict[str, Any]:
-    """Run the cohort and write it as one dataset (all trials appended in one atomic step)."""
+                   progress: Callable[[RecordedEpisode], None] | None = None,
+                   mapper: Mapper | None = None) -> dict[str, Any]:
+    """Run the cohort and write it as one dataset (all trials appended in one atomic step); ``mapper`` runs the
+    trials elsewhere (see :func:`~.trials.run_cohort`)."""
     params = anatomy or AnatomyParams()
-    episodes = run_cohort(params, n_experts, n_trials, seed, workers=workers, progress=progress)
+    episodes = run_cohort(params, n_experts, n_trials, seed, workers=workers, progress=progress, mapper=mapper)
     env = CervicalPassageEnv(params, config=expert_config())
     dataset = DemoDataset.create(out, env, dataset_id=DEFAULT_DATASET_ID,
                                  description="Synthetic expert cohort (hysteroguide): minimum-jerk submovements, "

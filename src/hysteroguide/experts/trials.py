@@ -3,8 +3,9 @@
 from __future__ import annotations
 
 import os
-from collections.abc import Callable, Iterator
+from collections.abc import Callable, Iterable, Iterator
 from concurrent.futures import ProcessPoolExecutor
+from typing import Any
 
 import numpy as np
 
@@ -19,6 +20,10 @@ from .motion import ExpertPolicy
 # steady 16.4 s, brisk 11.8 s: README cohort table)
 LONGEST_FIRST = ("hesitant", "cautious", "tremulous", "steady", "brisk")
 EXPERT_TRIAL_LIMIT_S = 120.0  # experts are not bound by the agent's 20 s (paper: 18.98 ± 19.31 s) [E]
+
+Mapper = Callable[[Callable[..., Any], list[tuple[Any, ...]]], Iterable[tuple[int, Any]]]
+"""``mapper(fn, jobs)`` runs ``fn(*job)`` for every job somewhere (Ray tasks, a process pool) and yields
+``(job index, result)`` as each one finishes, in any order. ``fn`` is a module-level function (picklable)."""
 
 
 def trial_seed(seed: int, expert_index: int, trial: int) -> int:
@@ -60,8 +65,11 @@ def _worker_trial(params: AnatomyParams, expert_index: int, trial: int, seed: in
 
 
 def run_cohort(params: AnatomyParams, n_experts: int, n_trials: int, seed: int, *, workers: int | None = None,
-               progress: Callable[[RecordedEpisode], None] | None = None) -> list[RecordedEpisode]:
-    """All trials, in (expert, trial) order; ``workers`` processes (default: one per core, at most 2)."""
+               progress: Callable[[RecordedEpisode], None] | None = None,
+               mapper: Mapper | None = None) -> list[RecordedEpisode]:
+    """All trials, in (expert, trial) order; ``workers`` processes (default: one per core, at most 2), or the
+    trials handed to ``mapper`` (then ``workers`` is not used). The seeds are per trial, so every way of running
+    them gives the same episodes."""
     if not 1 <= n_experts <= len(EXPERTS):
         raise ValueError(f"n_experts={n_experts} must be in [1, {len(EXPERTS)}]")
     if n_trials < 1:
@@ -72,7 +80,12 @@ def run_cohort(params: AnatomyParams, n_experts: int, n_trials: int, seed: int, 
     rank = {name: i for i, name in enumerate(LONGEST_FIRST)}
     jobs_by_length = sorted(jobs, key=lambda job: rank.get(EXPERTS[job[0]].name, len(rank)))
     results: list[RecordedEpisode] = []
-    for res in _map(jobs_by_length, params, seed, workers):
+    if mapper is not None:
+        finished: Iterable[RecordedEpisode] = (res for _, res in mapper(_worker_trial, [(params, e, t, seed)
+                                                                                        for e, t in jobs_by_length]))
+    else:
+        finished = _map(jobs_by_length, params, seed, workers)
+    for res in finished:
         results.append(res)
         if progress is not None:
             progress(res)
