@@ -1,6 +1,6 @@
 """Ray Tune's overhead on a real sweep, the per-trial reproduction, and a 2-node local cluster.
 
-    python benchmarks/sweep.py [--json FILE] [--episodes 10] [--two-node]
+    python benchmarks/sweep.py [--json FILE] [--episodes 5] [--two-node]
 
 1. ``sweep``: 12 trials (a 3 x 2 grid of reward.force x reward.time, 2 seeds) of the fast preset on the small
    anatomy (~500 tetrahedra; its own small expert cohort, made first) with 2 concurrent trials on a local Ray
@@ -108,7 +108,7 @@ def two_node(work: Path, demos: Path) -> dict:
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--json", type=Path)
-    ap.add_argument("--episodes", type=int, default=10, help="training episodes per trial (10: ~2 min here)")
+    ap.add_argument("--episodes", type=int, default=5, help="training episodes per trial (5: ~2 min here)")
     ap.add_argument("--two-node", action="store_true", help="also the 2-node local cluster (ray start)")
     ap.add_argument("--skip-overhead", action="store_true")
     args = ap.parse_args()

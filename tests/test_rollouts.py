@@ -176,3 +176,16 @@ def test_evaluate_cli_on_ray_writes_the_serial_episodes(ray_instance, policy_fil
                  "--seed", EVAL_SEED, "--address", "local", "--workers", 2)
     assert res.exit_code == 0, res.output
     assert table(json.loads((tmp_path / "ev" / "episodes.json").read_text())) == table(serial_eval.episodes_table())
+
+
+def test_instructor_study_on_ray_gives_the_serial_attempts(ray_instance, small_demos, policy_file, tmp_path):
+    """`instructor evaluate --address`: the novices' attempts as Ray tasks equal those of one local process."""
+    root, _ = small_demos
+    rows = {}
+    for name, extra in (("serial", ["--workers", 1]), ("ray", ["--address", "local", "--workers", 2])):
+        res = invoke("instructor", "evaluate", "--out", tmp_path / name, "--novices", 1, "--policy", policy_file,
+                     "--experts", root, "--trial-limit-s", 0.7, *extra)
+        assert res.exit_code == 0, res.output
+        data = json.loads((tmp_path / name / "results.json").read_text())
+        rows[name] = data["attempts"]
+    assert len(rows["serial"]) == 6 and table(rows["ray"]) == table(rows["serial"])

@@ -285,3 +285,19 @@ def test_the_heat_map_shows_the_median_of_each_cell(tmp_path):
     path = heatmap(spec, rows, tmp_path / "h.png")
     img = np.asarray(Image.open(path).convert("RGB"), dtype=float)
     assert img.shape[0] > 100 and img.std() > 20  # a drawn figure, two colours of cells at least
+
+
+def test_the_shipped_reward_sensitivity_file_and_its_smoke_test():
+    from hysteroguide.experiments.spec import load_sweep
+
+    path = Path(__file__).parent.parent / "examples" / "sweeps" / "reward-sensitivity.toml"
+    spec = load_sweep(path)
+    trials = spec.trials()
+    assert spec.search == "one-at-a-time" and len(spec.points()) == 17 and len(trials) == 51
+    assert spec.baseline() == {"reward.checkpoint": 200.0, "reward.force": 2.0, "reward.time": 0.1,
+                               "reward.distance": 0.4}  # the paper's final coefficients
+    ratios = sorted({round(t.values[k] / spec.baseline()[k], 3) for t in trials for k in t.values})
+    assert ratios == [0.25, 0.5, 1.0, 1.5, 4.0]
+    smoke = spec.smoke()
+    assert len(smoke.trials()) == 17 and smoke.episodes == 1 and smoke.seeds == (0,)
+    assert smoke.trials()[0].env["max_episode_time_s"] == 1.0

@@ -3,6 +3,8 @@ the output folder, meshing with a spinner and the progress bars."""
 
 from __future__ import annotations
 
+from collections.abc import Iterator
+from contextlib import ExitStack, contextmanager
 from pathlib import Path
 from typing import Annotated, NoReturn
 
@@ -17,13 +19,21 @@ console = Console()
 err = Console(stderr=True)
 
 AnatomyOpt = Annotated[
-    Path | None, typer.Option("--anatomy", help="TOML file with an [anatomy] table (see examples/).")
+    Path | None, typer.Option("--anatomy", help="TOML file with an \\[anatomy] table (see examples/).")
 ]
 SetOpt = Annotated[
     list[str] | None,
     typer.Option("--set", help="Override one anatomy field, e.g. --set flexion_angle_deg=150 (repeatable)."),
 ]
 OutOpt = Annotated[Path, typer.Option("--out", help="Output folder (created if missing).")]
+AddressOpt = Annotated[str | None, typer.Option(
+    "--address", help="Run the episodes as Ray tasks on this Ray instance: 'local' starts a loopback-only one "
+                      "(--workers CPUs, default all cores), 'auto' or HOST:PORT joins a running cluster (hysteroguide "
+                      "installed on every node). Needs the ray extra; the results equal the serial run's. Without "
+                      "it, --workers runs a process pool on this machine.")]
+EpisodeWorkersOpt = Annotated[int, typer.Option(
+    help="Episodes at once: 0 or 1 one after another in this process; N > 1 a pool of N processes, or with "
+         "--address at most N Ray tasks (0: one per CPU of the instance). The results are the same either way.")]
 
 
 def fail(message: str) -> NoReturn:
@@ -92,3 +102,27 @@ def progress_bar() -> Progress:
 def training_bar() -> Progress:
     return Progress(TextColumn("[bold]{task.description}"), BarColumn(), TextColumn("{task.completed}/{task.total}"),
                     TextColumn("{task.fields[stats]}"), TimeElapsedColumn(), TimeRemainingColumn(), console=console)
+
+
+def check_address(address: str | None) -> None:
+    """A one-line error (exit 2) when ``--address`` is given and Ray is not installed."""
+    from ..experiments import INSTALL_HINT, ray_available
+
+    if address is not None and not ray_available():
+        fail(f"--address {address}: Ray is not installed: {INSTALL_HINT}")
+
+
+@contextmanager
+def rollouts(address: str | None, workers: int) -> Iterator:
+    """The episode mapper of ``--address``/``--workers`` (None: serial, in this process), connected for the
+    ``with`` block; a missing or unreachable Ray is a one-line error (exit 2)."""
+    from ..experiments import RayUnavailable
+    from ..experiments.rollouts import rollout_mapper
+
+    check_address(address)
+    with ExitStack() as stack:
+        try:
+            mapper = stack.enter_context(rollout_mapper(address, workers))
+        except RayUnavailable as exc:
+            fail(str(exc) if str(exc).startswith("--address") else f"--address {address}: {exc}")
+        yield mapper

@@ -9,8 +9,20 @@ from typing import Annotated
 import typer
 from rich.table import Table
 
-from ._common import AnatomyOpt, OutOpt, SetOpt, build, console, fail, load_params, prepare_out, progress_bar
-from .evaluate import AddressOpt, check_address, rollouts
+from ._common import (
+    AddressOpt,
+    AnatomyOpt,
+    OutOpt,
+    SetOpt,
+    build,
+    check_address,
+    console,
+    fail,
+    load_params,
+    prepare_out,
+    progress_bar,
+    rollouts,
+)
 
 demos_app = typer.Typer(no_args_is_help=True, help="Expert demonstration datasets (the synthetic cohort).")
 

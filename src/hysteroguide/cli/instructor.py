@@ -2,12 +2,13 @@
 
 from __future__ import annotations
 
+from contextlib import nullcontext
 from pathlib import Path
 from typing import Annotated
 
 import typer
 
-from ._common import OutOpt, build, console, fail, load_cohort, progress_bar
+from ._common import AddressOpt, OutOpt, build, check_address, console, fail, load_cohort, progress_bar, rollouts
 
 instructor_app = typer.Typer(no_args_is_help=True, help="The virtual instructor: its evaluation on simulated novices.")
 
@@ -28,7 +29,9 @@ def evaluate_cmd(
     json_path: Annotated[Path | None, typer.Option("--json", help="Also write results.json here.")] = None,
     tune: Annotated[bool, typer.Option("--tune", help="Run on the tuning seeds and styles instead of the held-out "
                                                       "ones (for development; not a result).")] = False,
-    workers: Annotated[int, typer.Option(help="Worker processes.")] = 2,
+    workers: Annotated[int, typer.Option(help="Worker processes (with --address: at most this many Ray tasks at "
+                                                  "once).")] = 2,
+    address: AddressOpt = None,
     input_: Annotated[str, typer.Option("--input", help="The novices' input device: gamepad (analogue) or "
                                                         "keyboard (bang-bang).")] = "gamepad",
     trial_limit_s: Annotated[float | None, typer.Option(help="Time limit of a novice attempt (s); default 300 s. "
@@ -47,6 +50,7 @@ def evaluate_cmd(
         fail(f"--out {out}: already holds files; choose a new folder (nothing was changed)")
     if json_path is not None and json_path.exists() and json_path.is_dir():
         fail(f"--json {json_path}: is a folder")
+    check_address(address)
     try:
         from ..evaluation.follower import FollowerConfig
 
@@ -85,7 +89,7 @@ def evaluate_cmd(
     from ..report.instructor_study import write_study_report
 
     out.mkdir(parents=True, exist_ok=True)
-    with progress_bar() as bar:
+    with rollouts(address, workers) if address is not None else nullcontext() as mapper, progress_bar() as bar:
         task = bar.add_task("novice attempts", total=n * len(config.arms))
 
         def on_attempt(done: int, total: int, row: dict) -> None:
@@ -93,7 +97,7 @@ def evaluate_cmd(
                                                          f"{row['outcome']}")
 
         results = run_study(config, policy_path=str(policy), demos_root=experts, anatomy=params, progress=on_attempt,
-                            attempts_log=out / "attempts.jsonl")
+                            attempts_log=out / "attempts.jsonl", mapper=mapper)
     write_json(out / "results.json", results)
     t = results["timings"]["total_s"]
     changed = {k: v for k, v in params.to_dict().items() if AnatomyParams().to_dict().get(k) != v}

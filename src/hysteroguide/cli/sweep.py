@@ -21,6 +21,9 @@ def sweep(
                                                             "many as there are CPUs).")] = None,
     resume: Annotated[bool, typer.Option("--resume", help="Continue the interrupted sweep in --out (same file): "
                                                           "only unfinished trials run.")] = False,
+    smoke_test: Annotated[bool, typer.Option("--smoke-test", help="Every point at a token budget (first seed, one "
+                                                                  "1 s episode): does the file run end to end?")]
+    = False,
 ) -> None:
     """Run a sweep: every point of the sweep file × every seed, each an ordinary training run, on Ray Tune.
 
@@ -34,6 +37,9 @@ def sweep(
     try:
         spec = load_sweep(config)
         spec_text = config.read_text()
+        if smoke_test:
+            spec = spec.smoke()
+            spec_text = "# --smoke-test\n" + spec_text  # a resume must ask for the smoke test again
         from ..experiments.sweep import check_out
 
         check_out(out.resolve(), spec_text, resume)

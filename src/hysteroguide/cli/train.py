@@ -19,7 +19,7 @@ def train(
     demos: Annotated[Path | None, typer.Option(help="Demo dataset folder ('demos generate --out'); default: the "
                                                     "synthetic cohort, generated once and cached.")] = None,
     resume: Annotated[bool, typer.Option("--resume", help="Continue the run in --out from its checkpoint.")] = False,
-    config: Annotated[Path | None, typer.Option(help="TOML file with [sac] and [schedule] tables.")] = None,
+    config: Annotated[Path | None, typer.Option(help="TOML file with \\[sac] and \\[schedule] tables.")] = None,
     option: Annotated[list[str] | None, typer.Option("--option", help="Override one setting, e.g. --option "
                                                     "schedule.eval_every=10 (repeatable).")] = None,
     anatomy: AnatomyOpt = None,

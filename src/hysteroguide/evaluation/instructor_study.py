@@ -37,6 +37,7 @@ from scipy.stats import mannwhitneyu, wilcoxon
 
 from ..anatomy import AnatomyParams
 from ..experts.novice import NOVICE_TRIAL_LIMIT_S
+from ..experts.trials import Mapper
 from ..metrics import PAPER_METRICS, attempt_metrics
 from .follower import ARMS, CueFollower, FollowerConfig
 
@@ -158,6 +159,18 @@ def _attempt_row(traj, follower: CueFollower, arm: str) -> dict[str, Any]:
             "cue_episodes": len(events), "complied": int(sum(e["complied"] for e in events)),
             "messages": len(messages), "arrow_episodes": sum(e["kind"] == "arrow" for e in events),
             "light_episodes": sum(e["kind"] == "light" for e in events)}
+
+
+_worker_init: tuple | None = None
+
+
+def _job_task(init: tuple, job: tuple) -> list[dict[str, Any]]:
+    """One job where the worker is set up on first use (a Ray task, say): the same attempts as in the pool."""
+    global _worker_init
+    if _worker is None or _worker_init != init:
+        _init_worker(*init)
+        _worker_init = init
+    return _job(*job)
 
 
 def _job(index: int, style: str, novice_seed: int, study_seed: int, arms: tuple[str, ...],
@@ -321,10 +334,12 @@ def _log_rows(path: str | Path | None, rows: list[dict[str, Any]]) -> None:
 def run_study(config: StudyConfig, *, policy_path: str | Path, demos_root: str | Path,
               anatomy: AnatomyParams | None = None,
               progress: Callable[[int, int, dict[str, Any]], None] | None = None,
-              attempts_log: str | Path | None = None) -> dict[str, Any]:
+              attempts_log: str | Path | None = None, mapper: Mapper | None = None) -> dict[str, Any]:
     """Run every (novice, arm) attempt and return the contents of results.json (with ``attempts``: every row).
     ``attempts_log``: a JSON-lines file that receives every attempt's row as soon as it is done (a long study
-    interrupted keeps what it measured)."""
+    interrupted keeps what it measured). ``mapper`` (e.g. Ray tasks, :mod:`hysteroguide.experiments.rollouts`)
+    runs the jobs instead of ``config.workers`` local processes; every attempt is seeded, so the rows are the
+    same."""
     from ..datasets import load_demos
 
     params = anatomy or AnatomyParams()
@@ -343,7 +358,15 @@ def run_study(config: StudyConfig, *, policy_path: str | Path, demos_root: str |
     done = 0
     workers = min(config.workers, len(jobs), os.cpu_count() or 1)
     init = (params, str(policy_path), str(demos_root), float(config.trial_limit_s))
-    if workers <= 1:
+    if mapper is not None:
+        workers = 0  # whatever the mapper runs on
+        for _, res in mapper(_job_task, [(init, j) for j in jobs]):
+            _log_rows(attempts_log, res)
+            rows.extend(res)
+            done += len(res)
+            if progress is not None:
+                progress(done, total, res[-1])
+    elif workers <= 1:
         _init_worker(*init)
         results = (_job(*j) for j in jobs)
         for res in results:

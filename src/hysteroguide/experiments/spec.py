@@ -206,6 +206,18 @@ class SweepSpec:
                          anatomy=anatomy.to_dict(), eval_episodes=self.eval_episodes, minutes=self.minutes,
                          demos=self.demos)
 
+    def smoke(self) -> SweepSpec:
+        """The same points at a token budget (first seed, 1 episode of at most 1 s, 20 pretraining updates, 1
+        evaluation episode, at most 2 Optuna proposals): checks that a sweep file runs end to end, in minutes."""
+        tiny = {"schedule.pretrain_updates": 20, "schedule.learning_starts": 32, "sac.batch_size": 32,
+                "schedule.eval_every": 0, "env.max_episode_time_s": 1.0}
+        spec = dataclasses.replace(self, episodes=1, eval_episodes=1, seeds=self.seeds[:1], minutes=None,
+                                   samples=min(self.samples, 2) if self.search == "optuna" else self.samples,
+                                   base={**self.base, **{k: v for k, v in tiny.items() if k not in self.parameters}})
+        if self.search != "optuna":
+            spec.trials()
+        return spec
+
     def to_dict(self) -> dict[str, Any]:
         params = {k: (list(v) if isinstance(v, tuple) else _range_dict(v)) for k, v in self.parameters.items()}
         return {"format": SPEC_FORMAT, "preset": self.preset, "episodes": self.episodes, "seeds": list(self.seeds),
