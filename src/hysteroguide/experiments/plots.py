@@ -51,7 +51,7 @@ def sensitivity(spec: SweepSpec, rows: list[dict[str, Any]], path: str | Path) -
             ax.grid(alpha=0.3)
     axes[0, 0].legend(fontsize=7, loc="best")
     n_done = len(done)
-    fig.suptitle(f"Sweep ({spec.preset} preset, {spec.episodes} episodes per trial, seeds {list(spec.seeds)}): "
+    fig.suptitle(f"Sweep: {spec.preset} preset, {spec.episodes} episodes per trial,\nseeds {list(spec.seeds)}, "
                  f"{n_done} of {len(rows)} trials finished", fontsize=9)
     fig.tight_layout()
     return _save(fig, path)
