@@ -301,3 +301,16 @@ def test_the_shipped_reward_sensitivity_file_and_its_smoke_test():
     smoke = spec.smoke()
     assert len(smoke.trials()) == 17 and smoke.episodes == 1 and smoke.seeds == (0,)
     assert smoke.trials()[0].env["max_episode_time_s"] == 1.0
+
+
+def test_a_relative_demos_path_is_taken_from_the_sweep_files_folder(tmp_path, monkeypatch):
+    from hysteroguide.experiments.spec import load_sweep
+
+    (tmp_path / "sweeps" / "demos").mkdir(parents=True)
+    path = tmp_path / "sweeps" / "s.toml"
+    path.write_text('demos = "demos"\n[parameters]\n"reward.force" = [1.0]\n')
+    monkeypatch.chdir(tmp_path)
+    assert load_sweep(path).demos == str((tmp_path / "sweeps" / "demos").resolve())
+    path.write_text('demos = "nowhere"\n')
+    with pytest.raises(SweepError, match="nowhere"):
+        load_sweep(path)

@@ -18,7 +18,8 @@
     samples = 8                          # points drawn from the ranges (random, optuna)
     sampler_seed = 0                     # the draws of random and optuna
     eval_episodes = 5                    # the final deterministic evaluation of each trial's policy
-    demos = "path/to/demos"              # optional: a demo dataset; default: each anatomy's synthetic cohort
+    demos = "path/to/demos"              # optional: a demo dataset (relative to this file's folder); default:
+                                         # each anatomy's synthetic cohort
     [parameters]
     "reward.force" = [1.0, 2.0, 4.0]     # a list is a grid axis
     "reward.time" = { low = 0.025, high = 0.4, log = true }   # a range is sampled
@@ -280,8 +281,9 @@ def _parse_parameter(source: str, key: str, value: Any) -> tuple[Any, ...] | Ran
     raise SweepError(f"{source}: [parameters] {key!r} must be a list (grid axis) or a range table, not {value!r}")
 
 
-def parse_sweep(data: dict[str, Any], source: str = "sweep file") -> SweepSpec:
-    """A :class:`SweepSpec` from the file's parsed TOML (every trial resolved once, to validate it)."""
+def parse_sweep(data: dict[str, Any], source: str = "sweep file", base_dir: str | Path | None = None) -> SweepSpec:
+    """A :class:`SweepSpec` from the file's parsed TOML (every trial resolved once, to validate it); a relative
+    ``demos`` path is taken from ``base_dir`` (the sweep file's folder), else from the current folder."""
     data = {k: v for k, v in data.items() if k != "format"}  # SweepSpec.to_dict() reads back
     unknown = sorted(set(data) - set(TOP_KEYS))
     if unknown:
@@ -336,9 +338,11 @@ def parse_sweep(data: dict[str, Any], source: str = "sweep file") -> SweepSpec:
         raise SweepError(f"{source}: sampler_seed={sampler_seed!r} must be an integer >= 0")
     demos = data.get("demos")
     if demos is not None:
-        if not isinstance(demos, str) or not Path(demos).is_dir():
-            raise SweepError(f"{source}: demos={demos!r} is not a folder (a dataset from 'demos generate --out')")
-        demos = str(Path(demos).resolve())
+        where = Path(base_dir) / demos if isinstance(demos, str) and base_dir is not None else Path(str(demos))
+        if not isinstance(demos, str) or not where.is_dir():
+            raise SweepError(f"{source}: demos={demos!r} is not a folder (a dataset from 'demos generate --out'; "
+                             f"a relative path is taken from the sweep file's folder)")
+        demos = str(where.resolve())
     spec = SweepSpec(preset=preset, episodes=episodes, seeds=tuple(seeds), metric=metric, mode=mode, search=search,
                      samples=samples, sampler_seed=sampler_seed, eval_episodes=eval_episodes,
                      minutes=float(minutes) if minutes is not None else None, demos=demos, parameters=parameters,
@@ -358,4 +362,4 @@ def load_sweep(path: str | Path) -> SweepSpec:
         raise SweepError(f"{path}: file not found") from None
     except (tomllib.TOMLDecodeError, UnicodeDecodeError) as exc:
         raise SweepError(f"{path}: not valid TOML ({exc})") from None
-    return parse_sweep(data, source=str(path))
+    return parse_sweep(data, source=str(path), base_dir=path.parent)
