@@ -28,7 +28,7 @@ def version() -> None:
     console.print(__version__)
 
 
-app.command("anatomy")(anatomy.anatomy_cmd)
+app.add_typer(anatomy.anatomy_app, name="anatomy")
 app.command()(simulate.simulate)
 app.command()(simulate.metrics)
 app.add_typer(demos.demos_app, name="demos")
