@@ -174,3 +174,30 @@ def test_example_anatomies_load_and_mesh(example):
                                                       target_visual_faces=3000)
     a = build_anatomy(params)
     assert a.n_tetrahedra > 300 and a.in_cavity(a.checkpoints[-1])
+
+
+@pytest.mark.parametrize("damage", ["missing array", "bad index", "not a zip"])
+def test_a_damaged_cached_mesh_is_rebuilt_never_used(small_params, damage):
+    """A cached mesh with an array missing, an index out of range or unreadable bytes is rebuilt."""
+    from hysteroguide._io import cache_dir, savez
+    from hysteroguide.anatomy.model import _cache_key
+
+    params = small_params.replace(cavity_length_mm=37.0)  # an entry of its own: the shared ones stay intact
+    good = build_anatomy(params)
+    path = cache_dir() / f"anatomy-{_cache_key(params)}.npz"
+    with np.load(path) as data:
+        arrays = {k: data[k] for k in data.files}
+    if damage == "missing array":
+        arrays.pop("vis_w")
+        savez(path, **arrays)
+    elif damage == "bad index":
+        arrays["tets"] = arrays["tets"].copy()
+        arrays["tets"][0, 0] = len(arrays["nodes"]) + 7
+        savez(path, **arrays)
+    else:
+        path.write_bytes(b"not a zip file")
+    again = build_anatomy(params)
+    np.testing.assert_array_equal(again.tets, good.tets)
+    np.testing.assert_array_equal(again.nodes, good.nodes)
+    with np.load(path) as data:  # and the cache holds a good entry again
+        assert "vis_w" in data.files and data["tets"].max() < len(data["nodes"])

@@ -8,6 +8,7 @@ from __future__ import annotations
 
 import hashlib
 import json
+import zipfile
 from dataclasses import dataclass
 
 import numpy as np
@@ -155,6 +156,28 @@ def _cache_key(params: AnatomyParams) -> str:
     return hashlib.sha256(blob).hexdigest()[:16]
 
 
+_CACHED = ("nodes", "tets", "inner_faces", "outer_faces", "col_v", "col_t", "vis_v", "vis_t", "vis_inner", "col_tet",
+           "col_w", "vis_tet", "vis_w")
+
+
+def _cached_meshes_ok(a: dict[str, np.ndarray]) -> bool:
+    """Every array of a cached mesh there, with the shapes and index ranges the meshes need."""
+    if any(k not in a for k in _CACHED):
+        return False
+    n, m = len(a["nodes"]), len(a["tets"])
+    shapes = (a["nodes"].shape == (n, 3) and a["tets"].shape == (m, 4) and m > 0 and n > 0
+              and a["col_v"].ndim == 2 and a["vis_v"].ndim == 2 and a["col_t"].ndim == 2 and a["vis_t"].ndim == 2
+              and a["col_tet"].shape == (len(a["col_v"]),) and a["vis_tet"].shape == (len(a["vis_v"]),)
+              and a["col_w"].shape == (len(a["col_v"]), 4) and a["vis_w"].shape == (len(a["vis_v"]), 4)
+              and a["vis_inner"].shape == (len(a["vis_t"]),))
+    if not shapes:
+        return False
+    in_range = (a["tets"].min() >= 0 and a["tets"].max() < n and a["col_tet"].max(initial=0) < m
+                and a["vis_tet"].max(initial=0) < m and a["col_t"].max(initial=0) < len(a["col_v"])
+                and a["vis_t"].max(initial=0) < len(a["vis_v"]))
+    return bool(in_range and np.isfinite(a["nodes"]).all())
+
+
 def build_anatomy(params: AnatomyParams | None = None, *, use_cache: bool = True) -> Anatomy:
     """Mesh the anatomy for ``params`` (default: the sourced defaults)."""
     params = params or AnatomyParams()
@@ -165,8 +188,10 @@ def build_anatomy(params: AnatomyParams | None = None, *, use_cache: bool = True
         try:
             with np.load(path) as data:
                 arrays = {k: data[k] for k in data.files}
-        except (OSError, ValueError, EOFError):
+        except (OSError, ValueError, EOFError, zipfile.BadZipFile):
             arrays = None  # a corrupt cache entry is rebuilt
+        if arrays is not None and not _cached_meshes_ok(arrays):
+            arrays = None  # an incomplete or inconsistent one too: never used
     if arrays is None:
         raw = build_meshes(geo)
         arrays = {
