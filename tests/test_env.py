@@ -164,6 +164,10 @@ def test_instability_ends_the_episode_instead_of_raising(env):
     env.unwrapped.sim.fem.v[0] = np.inf
     _, _, term, trunc, info = env.step(np.zeros(5))
     assert term and info["outcome"] == "unstable"
+    assert "non-finite" in info["unstable_reason"] or "nan" in info["unstable_reason"].lower(), info
+    assert env.unwrapped.trajectory.metadata["unstable_reason"] == info["unstable_reason"]
+    env.reset(seed=0)
+    assert env.step(np.zeros(5))[4]["unstable_reason"] is None
 
 
 def test_randomization_draws_from_the_env_rng(small_params):
@@ -215,3 +219,48 @@ def test_stable_baselines3_sac_learns_unmodified(small_params):
     model.learn(300)
     action, _ = model.predict(env.reset(seed=0)[0], deterministic=True)
     assert env.action_space.contains(action)
+
+
+def test_random_and_extreme_actions_on_bank_anatomies():
+    """10^4 env steps of random, bang-bang (+-1) and alternating actions over anatomies drawn from the bank's
+    distribution (coarse meshes): no exception out of step, no NaN in observations or rewards; a blow-up would end
+    the episode as "unstable" with its reason."""
+    from hysteroguide.anatomy import AnatomyParams
+    from hysteroguide.anatomy.distribution import AnatomyDistribution
+
+    coarse = AnatomyParams(target_tetrahedra=500, target_collision_triangles=1500, target_visual_faces=4000)
+    rng = np.random.default_rng(17)
+    anatomies = [AnatomyDistribution().sample(rng, base=coarse) for _ in range(4)]
+    policies = {
+        "random": lambda t: rng.uniform(-1.0, 1.0, 5),
+        "bang-bang": lambda t: rng.choice([-1.0, 1.0], 5),
+        "alternating": lambda t: np.full(5, 1.0 if t % 2 else -1.0),
+        "ram": lambda t: np.array([1.0, 0.0, 0.0, 1.0, -1.0]),
+    }
+    steps, outcomes = 0, []
+    for k, params in enumerate(anatomies):
+        env = CervicalPassageEnv(params, config=EnvConfig(max_episode_time_s=4.0, unsafe_force_n=1000.0))
+        for j, (name, policy) in enumerate(policies.items()):
+            obs, _ = env.reset(seed=100 * k + j)
+            for t in range(10_000):
+                obs, r, term, trunc, info = env.step(policy(t))
+                steps += 1
+                assert np.isfinite(obs).all() and np.isfinite(r), (k, name, t, info)
+                if term or trunc:
+                    if info["outcome"] == "unstable":
+                        assert info["unstable_reason"], info
+                    outcomes.append(info["outcome"])
+                    break
+            if steps >= 10_000 // len(anatomies) * (k + 1):
+                break
+        while steps < 10_000 // len(anatomies) * (k + 1):  # fill this anatomy's share with random episodes
+            obs, _ = env.reset(seed=int(rng.integers(1 << 30)))
+            while True:
+                obs, r, term, trunc, info = env.step(rng.uniform(-1.0, 1.0, 5))
+                steps += 1
+                assert np.isfinite(obs).all() and np.isfinite(r), (k, info)
+                if term or trunc:
+                    outcomes.append(info["outcome"])
+                    break
+        env.close()
+    assert steps >= 10_000 and outcomes

@@ -105,7 +105,8 @@ class CervicalPassageEnv(gym.Env):
       the cervix (to the internal os) a false passage, beyond it a perforation. ``info["failure"]`` and the
       Trajectory's ``metadata["failure"]`` hold the event (criterion, region, time, tip position, force). With
       the default ``unsafe_force_n`` the unsafe-force stop usually comes first; raise it to experience failure.
-    - Terminated, ``outcome="unstable"``: the physics reported a numerical blow-up (never raised in training).
+    - Terminated, ``outcome="unstable"``: the physics reported a numerical blow-up (never raised in training);
+      ``info["unstable_reason"]`` (and the Trajectory's metadata) says what blew up.
     - Truncated, ``outcome="time_limit"``: ``max_episode_time_s`` (20 s, the paper's limit) of simulated time;
       registration also sets ``max_episode_steps`` = 600 (20 s at 30 Hz).
 
@@ -202,6 +203,7 @@ class CervicalPassageEnv(gym.Env):
         self._last_force = np.zeros(3)
         self._outcome = "running"
         self._failure: dict[str, Any] | None = None
+        self._unstable_reason: str | None = None
         self._done = False
 
     # --- gymnasium API ----------------------------------------------------------------------------------
@@ -261,8 +263,10 @@ class CervicalPassageEnv(gym.Env):
                                                   (1 - u) * prev_yaw + u * self._cmd_yaw))
             try:
                 res = self.sim.step(cmd)
-            except SimulationUnstable:
+            except SimulationUnstable as exc:
                 outcome = "unstable"
+                self._unstable_reason = str(exc)
+                builder.metadata["unstable_reason"] = self._unstable_reason
                 break
             self._last_force = res.force_n
             forces.append(float(np.linalg.norm(res.force_n)))
@@ -348,6 +352,7 @@ class CervicalPassageEnv(gym.Env):
             "time_s": self.sim.time_s,
             "tip_position_m": self.sim.scope_pose().tip_position,
             "failure": self._failure,
+            "unstable_reason": self._unstable_reason,  # why the physics blew up (outcome "unstable"), else None
         }
 
     def _metadata(self) -> dict[str, Any]:
