@@ -266,3 +266,37 @@ def test_cli_anatomy_without_out_or_with_misplaced_options_exits_2(tmp_path):
                                  "--out", str(tmp_path / "y")])
     assert r.exit_code == 2 and "put them after 'bank'" in r.output
     assert not (tmp_path / "x").exists() and not (tmp_path / "y").exists()
+
+
+def test_training_over_a_bank_split_draws_its_anatomies(tmp_path, small_params, small_demos):
+    """`train --anatomies validation`: each reset draws one of the split's anatomies; the policy file records the
+    split, and its env rebuilt from the settings draws from the same anatomies."""
+    from hysteroguide.agents.policy import load_policy
+    from hysteroguide.envs.settings import env_from_settings
+
+    root, _ = small_demos
+    r = CliRunner().invoke(app, ["anatomy", "bank", "--split", "validation", "--size", "2", "--out",
+                                 str(tmp_path / "bank"), "--workers", "1", *COARSE])
+    assert r.exit_code == 0, r.output
+    out = tmp_path / "run"
+    tiny = ["--option", "schedule.pretrain_updates=10", "--option", "schedule.learning_starts=16",
+            "--option", "sac.batch_size=16", "--option", "schedule.buffer_size=5000",
+            "--option", "schedule.eval_every=0"]
+    r = CliRunner().invoke(app, ["train", "--anatomies", "validation", "--bank-size", "2", "--episodes", "1",
+                                 "--demos", str(root), "--out", str(out), *tiny, *COARSE])
+    assert r.exit_code == 0, r.output
+    settings = load_policy(out / "policy.pt").env_settings
+    bank = [e.params for e in plan_split("validation", BankSpec(base=small_params).with_size("validation", 2))]
+    assert settings["anatomy_choices"]["source"].endswith(" validation")
+    assert [p["flexion_angle_deg"] for p in settings["anatomy_choices"]["anatomies"]] == [
+        p.flexion_angle_deg for p in bank]
+    env = env_from_settings(settings)
+    seen = set()
+    for seed in range(8):
+        env.reset(seed=seed)
+        assert env.unwrapped.anatomy.params in bank
+        seen.add(env.unwrapped.anatomy.params.flexion_angle_deg)
+    assert len(seen) == 2
+    r = CliRunner().invoke(app, ["train", "--anatomies", "test", "--out", str(tmp_path / "x"), "--demos", str(root),
+                                 *COARSE])
+    assert r.exit_code == 2 and "not built yet" in r.output and not (tmp_path / "x").exists()

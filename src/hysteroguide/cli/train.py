@@ -24,6 +24,13 @@ def train(
                                                     "schedule.eval_every=10 (repeatable).")] = None,
     anatomy: AnatomyOpt = None,
     set_: SetOpt = None,
+    anatomies: Annotated[str | None, typer.Option(help="Train over a split of the anatomy bank (train, validation "
+                                                       "or test; built with 'hysteroguide anatomy bank'): each "
+                                                       "episode on one of its anatomies, drawn at reset. --set "
+                                                       "names the bank's mesh fields, as when it was built.")]
+    = None,
+    bank_size: Annotated[int | None, typer.Option(hidden=True, help="The split's size when built with --size.")]
+    = None,
 ) -> None:
     """Train a SAC agent on the cervical passage (pretraining on expert demos, then its own episodes)."""
     import torch
@@ -54,14 +61,24 @@ def train(
             cfg = cfg.replace(**changes)
     except ConfigError as exc:
         fail(str(exc))
-    params = load_params(anatomy, set_)
+    randomization = None
+    if anatomies is not None:
+        if anatomy is not None:
+            fail("--anatomies and --anatomy: give one (a bank split, or one anatomy)")
+        randomization = _bank_randomization(anatomies, set_, bank_size)
+        params = randomization.choices[0]
+    else:
+        params = load_params(anatomy, set_)
     if not resume and out.exists() and (not out.is_dir() or any(out.iterdir())):
         fail(f"--out {out}: already holds files; pass --resume to continue that run or choose a new folder")
-    transitions, demos_root = _demos_for(demos, params) if cfg.schedule.uses_demos else (None, None)
+    # over a bank, the demonstrations are the default anatomy's cohort (or --demos): the cohort across the bank's
+    # anatomies is not built yet (issue 14); the observation is relative to each canal, so they still apply
+    demo_params = AnatomyParams() if anatomies is not None else params
+    transitions, demos_root = _demos_for(demos, demo_params) if cfg.schedule.uses_demos else (None, None)
     build(params)
     from ..envs.cervical_passage import CervicalPassageEnv
 
-    env = CervicalPassageEnv(params)
+    env = CervicalPassageEnv(params, randomization=randomization)
     s = cfg.schedule
     with training_bar() as bar:
         pre = bar.add_task("pretraining on demos", total=s.pretrain_updates, stats="")
@@ -96,6 +113,23 @@ def train(
     if demos_root is not None:
         console.print(f"demos: {demos_root}")
     console.print(f"wrote {out}/policy.pt, metrics.jsonl, reward_curve.png, tensorboard/, checkpoint.pt")
+
+
+def _bank_randomization(split: str, set_: list[str] | None, size: int | None):
+    """The env's randomisation over a built split of the anatomy bank (a one-line error when it is not built)."""
+    from ..anatomy.bank import DEFAULT_BANK, SPLITS, BankError, BankSpec, read_split
+    from ..envs.config import AnatomyRandomization
+
+    if split not in SPLITS:
+        fail(f"--anatomies {split!r}: choose one of {', '.join(SPLITS)}")
+    spec = BankSpec(base=load_params(None, set_)) if set_ else DEFAULT_BANK
+    if size is not None:
+        spec = spec.with_size(split, size)
+    try:
+        built = read_split(split, spec)
+    except BankError as exc:
+        fail(f"--anatomies {split}: {exc}")
+    return AnatomyRandomization.from_bank([e.params for e in built.entries], f"{spec.tag} {split}")
 
 
 def _demos_for(demos: Path | None, params: AnatomyParams):

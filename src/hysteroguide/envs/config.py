@@ -34,15 +34,27 @@ class RewardWeights:
 
 @dataclass(frozen=True)
 class AnatomyRandomization:
-    """Per-reset uniform ranges for anatomy fields, e.g. ``{"flexion_angle_deg": (115.0, 160.0)}``.
+    """Per-reset anatomy draws: one of ``choices`` (e.g. a split of the anatomy bank, ``source`` naming it), then
+    uniform ``ranges`` for anatomy fields on top, e.g. ``{"flexion_angle_deg": (115.0, 160.0)}``.
 
     Draws come only from the environment's ``np_random``. Each draw is re-validated by ``AnatomyParams``; a
-    range outside a field's allowed range is refused up front.
+    range outside a field's allowed range is refused up front. The env keeps the last few anatomies' simulators
+    (an LRU cache), so memory stays bounded however many choices there are.
     """
 
     ranges: dict[str, tuple[float, float]] = field(default_factory=dict)
+    choices: tuple[AnatomyParams, ...] = ()
+    source: str = ""  # where the choices come from, e.g. "hysteroguide-anatomies v1 train" (recorded, not used)
+
+    @classmethod
+    def from_bank(cls, anatomies: list[AnatomyParams] | tuple[AnatomyParams, ...], source: str) -> AnatomyRandomization:
+        if not anatomies:
+            raise AnatomyError(f"randomization over {source or 'a bank'}: no anatomies")
+        return cls(choices=tuple(anatomies), source=source)
 
     def __post_init__(self) -> None:
+        if any(not isinstance(c, AnatomyParams) for c in self.choices):
+            raise AnatomyError("randomization choices must be AnatomyParams")
         allowed = {f.name: f.metadata["range"] for f in fields(AnatomyParams)}
         for name, (lo, hi) in self.ranges.items():
             if name not in allowed:
@@ -54,6 +66,8 @@ class AnatomyRandomization:
                 raise AnatomyError(f"randomization {name}=({lo:g}, {hi:g}) must lie within [{a_lo:g}, {a_hi:g}]")
 
     def sample(self, base: AnatomyParams, rng: Any) -> AnatomyParams:
+        if self.choices:
+            base = self.choices[int(rng.integers(len(self.choices)))]
         if not self.ranges:
             return base
         changes = {name: float(rng.uniform(lo, hi)) for name, (lo, hi) in sorted(self.ranges.items())}

@@ -24,8 +24,12 @@ def env_settings(env: gym.Env) -> dict[str, Any]:
         value = getattr(u, attr, None)
         if value is None or not dataclasses.is_dataclass(value):
             continue
-        d = dataclasses.asdict(value)
-        out[key] = d.get("ranges", {}) if key == "randomization" else d
+        if key == "randomization":
+            out[key] = {k: list(v) for k, v in value.ranges.items()}
+            if value.choices:  # a separate key, so settings without choices read exactly as before
+                out["anatomy_choices"] = {"source": value.source, "anatomies": [c.to_dict() for c in value.choices]}
+            continue
+        out[key] = dataclasses.asdict(value)
     if isinstance(getattr(u, "backend", None), str):
         out["backend"] = u.backend
     if getattr(u, "observation_mode", "paper") != "paper":  # absent for the paper state (settings as before)
@@ -49,8 +53,11 @@ def env_from_settings(settings: dict[str, Any], **overrides: Any):
         kwargs["config"] = EnvConfig(**{"tissue": "elastic", **s["env_config"]})
     if "reward_weights" in s:
         kwargs["reward_weights"] = RewardWeights(**s["reward_weights"])
-    if s.get("randomization"):
-        kwargs["randomization"] = AnatomyRandomization({k: tuple(v) for k, v in s["randomization"].items()})
+    choices = s.get("anatomy_choices") or {}
+    if s.get("randomization") or choices:
+        kwargs["randomization"] = AnatomyRandomization(
+            {k: tuple(v) for k, v in (s.get("randomization") or {}).items()},
+            tuple(AnatomyParams.from_dict(a) for a in choices.get("anatomies", [])), str(choices.get("source", "")))
     if "backend" in s:
         kwargs["backend"] = s["backend"]
     if "observation_mode" in s:
