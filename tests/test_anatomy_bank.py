@@ -300,3 +300,16 @@ def test_training_over_a_bank_split_draws_its_anatomies(tmp_path, small_params, 
     r = CliRunner().invoke(app, ["train", "--anatomies", "test", "--out", str(tmp_path / "x"), "--demos", str(root),
                                  *COARSE])
     assert r.exit_code == 2 and "not built yet" in r.output and not (tmp_path / "x").exists()
+    # the policy on every anatomy of the split, per stratum
+    ev = tmp_path / "eval"
+    r = CliRunner().invoke(app, ["evaluate", "--policy", str(out / "policy.pt"), "--split", "validation",
+                                 "--bank-size", "2", "--episodes", "1", "--out", str(ev), *COARSE])
+    assert r.exit_code == 0, r.output
+    summary = json.loads((ev / "summary.json").read_text())
+    assert summary["n_anatomies"] == 2 and [row["flexion_angle_deg"] for row in summary["per_anatomy"]] == [
+        p.flexion_angle_deg for p in bank]
+    assert sum(b["n_anatomies"] for b in summary["per_stratum"].values()) == 2
+    assert summary["overall"]["n_trials"] == 2 and (ev / "anatomy_001" / "episodes.json").is_file()
+    r = CliRunner().invoke(app, ["evaluate", "--policy", str(out / "policy.pt"), "--split", "test",
+                                 "--out", str(tmp_path / "ev2"), *COARSE])
+    assert r.exit_code == 2 and "not built yet" in r.output and not (tmp_path / "ev2").exists()

@@ -82,11 +82,22 @@ def evaluate(
     set_: SetOpt = None,
     workers: EpisodeWorkersOpt = 0,
     address: AddressOpt = None,
+    split: Annotated[str | None, typer.Option(help="Evaluate on every anatomy of a built bank split (train, "
+                                                   "validation or test), --episodes starts each; per stratum. "
+                                                   "--set names the bank's mesh fields, as when it was built.")]
+    = None,
+    bank_size: Annotated[int | None, typer.Option(hidden=True, help="The split's size when built with --size.")]
+    = None,
 ) -> None:
     """Run a policy deterministically, keep every Trajectory, write per-episode and summary metrics."""
     if out.exists() and (not out.is_dir() or any(out.iterdir())):
         fail(f"--out {out}: already holds files; choose a new folder (nothing was changed)")
     check_address(address)
+    if split is not None:
+        if anatomy is not None or experts is not None:
+            fail("--split evaluates on the bank's anatomies: it takes no --anatomy or --experts (the expert cohort "
+                 "across the bank is not built yet)")
+        return _evaluate_split(policy, out, split, episodes, seed, set_, bank_size, workers, address, json_path)
     expert_metrics = None
     if experts is not None:
         from ..datasets import DatasetError, load_demos
@@ -113,6 +124,49 @@ def evaluate(
     if json_path is not None:
         write_json(json_path, summary)
     console.print(f"wrote {episodes} trajectories, episodes.json and summary.json to {out}/")
+
+
+def _evaluate_split(policy: Path, out: Path, split: str, episodes: int, seed: int, set_: list[str] | None,
+                    bank_size: int | None, workers: int, address: str | None, json_path: Path | None) -> None:
+    """``evaluate --split``: every anatomy of the split, ``episodes`` starts each; summary.json per stratum."""
+    import torch
+
+    from .._io import write_json
+    from ..anatomy.bank import DEFAULT_BANK, SPLITS, BankError, BankSpec, read_split
+    from ..evaluation.bank import evaluate_on_bank
+
+    torch.set_num_threads(1)
+    if split not in SPLITS:
+        fail(f"--split {split!r}: choose one of {', '.join(SPLITS)}")
+    if not 1 <= episodes <= 10_000:
+        fail(f"--episodes {episodes} must be in [1, 10000]")
+    spec = BankSpec(base=load_params(None, set_)) if set_ else DEFAULT_BANK
+    if bank_size is not None:
+        spec = spec.with_size(split, bank_size)
+    try:
+        built = read_split(split, spec)
+    except BankError as exc:
+        fail(f"--split {split}: {exc}")
+    pol, _ = _load_policy_env(policy, None)
+    with rollouts(address, workers) as mapper, progress_bar() as bar:
+        task = bar.add_task(f"{split} anatomies × {episodes} starts", total=episodes * len(built.entries))
+        summary, evaluations = evaluate_on_bank(pol, dict(pol.env_settings), built.entries, episodes, seed=seed,
+                                                progress=lambda d, t: bar.update(task, completed=d), mapper=mapper)
+    for entry, ev in zip(built.entries, evaluations, strict=True):
+        ev.save(out / f"anatomy_{entry.index:03d}")
+    summary = {"policy": str(policy), "split": split, "bank": spec.tag, **summary}
+    write_json(out / "summary.json", summary)
+    if json_path is not None:
+        write_json(json_path, summary)
+    table = Table("stratum", "anatomies", "success", "F_max (N)", "t_e (s)", "F_i (N·s)", "F_FFT",
+                  title=f"Policy {policy} on the {split} split, {episodes} starts each: median ± SD")
+    for name, block in [*summary["per_stratum"].items(), ("all", {**summary["overall"],
+                                                                   "n_anatomies": summary["n_anatomies"]})]:
+        table.add_row(name, str(block["n_anatomies"]), f"{100 * block['success_rate']:.0f} %",
+                      *(f"{block[k]['median']:.2f} ± {block[k]['sd']:.2f}" for k in
+                        ("max_force_N", "execution_time_s", "integral_force_Ns", "force_fft")))
+    console.print(table)
+    console.print(f"wrote summary.json (per stratum and per anatomy) and anatomy_NNN/ to {out}/")
 
 
 def _load_policy_env(policy: Path, params: AnatomyParams | None):

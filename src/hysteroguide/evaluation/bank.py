@@ -1,0 +1,62 @@
+"""A policy on every anatomy of a bank split: N starts per anatomy, the success rate and the paper's four metrics
+per difficulty stratum (easy / medium / hard) and per anatomy.
+
+Each anatomy's episodes are :func:`~hysteroguide.evaluation.evaluate_policy` on the policy's env with that anatomy,
+seeded by (seed, anatomy index), so a rerun (or the same anatomy in another order) gives the same episodes.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable, Sequence
+from typing import Any
+
+import numpy as np
+
+from ..anatomy.bank import BankEntry
+from ..anatomy.difficulty import STRATA
+from ..metrics import paper_summary
+from .run import Evaluation, evaluate_policy
+
+
+def evaluate_on_bank(policy: Callable[[np.ndarray], np.ndarray], settings: dict[str, Any],
+                     entries: Sequence[BankEntry], episodes: int, *, seed: int = 0,
+                     progress: Callable[[int, int], None] | None = None,
+                     mapper: Any = None) -> tuple[dict[str, Any], list[Evaluation]]:
+    """(summary, one Evaluation per entry). ``settings``: the policy's env settings (its anatomy is replaced by
+    each entry's, any anatomy randomisation dropped). ``progress(episodes done, total)``."""
+    from ..envs.settings import env_from_settings
+
+    if episodes < 1:
+        raise ValueError(f"episodes={episodes} must be >= 1 per anatomy")
+    base = {k: v for k, v in settings.items() if k not in ("randomization", "anatomy_choices")}
+    evaluations, rows = [], []
+    total, done = episodes * len(entries), 0
+    for entry in entries:
+        env = env_from_settings({**base, "anatomy": entry.params.to_dict()})
+
+        def tick(i: int, _outcome, offset=done) -> None:
+            if progress is not None:
+                progress(offset + i, total)
+
+        ev = evaluate_policy(policy, env, episodes, seed=int(np.random.SeedSequence([seed, entry.index])
+                                                             .generate_state(1)[0] % (2**31)),
+                             progress=tick, mapper=mapper)
+        env.close()
+        done += episodes
+        evaluations.append(ev)
+        s = ev.summary()
+        rows.append({"index": entry.index, "stratum": entry.difficulty.stratum, "score": entry.difficulty.score,
+                     "retroflexed": entry.difficulty.retroflexed, "stenotic": entry.difficulty.stenotic,
+                     "flexion_angle_deg": entry.params.flexion_angle_deg, "success_rate": s["success_rate"],
+                     **{k: s[k]["median"] for k in ("max_force_N", "integral_force_Ns", "execution_time_s",
+                                                     "force_fft")}})
+    per_stratum = {}
+    for stratum in STRATA:
+        mine = [ev for ev, e in zip(evaluations, entries, strict=True) if e.difficulty.stratum == stratum]
+        if mine:
+            per_stratum[stratum] = {"n_anatomies": len(mine),
+                                    **paper_summary([m for ev in mine for m in ev.metrics])}
+    summary = {"n_anatomies": len(entries), "episodes_per_anatomy": episodes, "seed": seed,
+               "overall": paper_summary([m for ev in evaluations for m in ev.metrics]),
+               "per_stratum": per_stratum, "per_anatomy": rows}
+    return summary, evaluations
