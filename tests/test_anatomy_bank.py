@@ -313,3 +313,29 @@ def test_training_over_a_bank_split_draws_its_anatomies(tmp_path, small_params, 
     r = CliRunner().invoke(app, ["evaluate", "--policy", str(out / "policy.pt"), "--split", "test",
                                  "--out", str(tmp_path / "ev2"), *COARSE])
     assert r.exit_code == 2 and "not built yet" in r.output and not (tmp_path / "ev2").exists()
+
+
+def test_the_expert_cohort_on_a_bank_split(tmp_path, small_params):
+    """`demos generate --split`: one dataset per anatomy, the experts' success per stratum, the impassable rule;
+    each anatomy's trial equals the ordinary cohort's on that anatomy."""
+    from hysteroguide.datasets import load_demos
+    from hysteroguide.experts.trials import run_cohort
+
+    r = CliRunner().invoke(app, ["anatomy", "bank", "--split", "validation", "--size", "2", "--out",
+                                 str(tmp_path / "bank"), "--workers", "1", *COARSE])
+    assert r.exit_code == 0, r.output
+    out = tmp_path / "cohort"
+    r = CliRunner().invoke(app, ["demos", "generate", "--split", "validation", "--bank-size", "2", "--experts", "1",
+                                 "--trials", "1", "--out", str(out), *COARSE])
+    assert r.exit_code == 0, r.output
+    report = json.loads((out / "bank_cohort.json").read_text())
+    assert report["n_anatomies"] == 2 and "no expert trial" in report["rule"]
+    assert sum(b["n_anatomies"] for b in report["per_stratum"].values()) == 2
+    for row in report["per_anatomy"]:
+        assert row["impassable"] == (row["success_rate"] == 0.0) and row["index"] in (0, 1)
+    assert report["impassable"] == [row["index"] for row in report["per_anatomy"] if row["impassable"]]
+    bank = [e.params for e in plan_split("validation", BankSpec(base=small_params).with_size("validation", 2))]
+    stored = load_demos(out / "anatomy_001")
+    (ref,) = run_cohort(bank[1], 1, 1, 0, workers=1)
+    np.testing.assert_array_equal(stored[0].actions, ref.actions.astype(stored[0].actions.dtype))
+    assert stored.env_settings["anatomy"]["flexion_angle_deg"] == bank[1].flexion_angle_deg

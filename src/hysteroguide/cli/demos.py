@@ -40,6 +40,12 @@ def demos_generate(
                                          )] = 0,
     json_path: Annotated[Path | None, typer.Option("--json", help="Write the cohort summary here.")] = None,
     address: AddressOpt = None,
+    split: Annotated[str | None, typer.Option(help="Run the cohort on every anatomy of a built bank split (a "
+                                                   "dataset per anatomy, DIR/anatomy_NNN, and DIR/bank_cohort.json "
+                                                   "with the experts' success per stratum). --set names the bank's "
+                                                   "mesh fields, as when it was built.")] = None,
+    bank_size: Annotated[int | None, typer.Option(hidden=True, help="The split's size when built with --size.")]
+    = None,
 ) -> None:
     """Run the synthetic expert cohort and write a Minari dataset plus every trial's Trajectory."""
     if not 1 <= experts <= 5:
@@ -49,6 +55,10 @@ def demos_generate(
     if workers < 0:
         fail(f"--workers {workers} must be >= 0")
     check_address(address)
+    if split is not None:
+        if anatomy is not None:
+            fail("--split runs on the bank's anatomies: it takes no --anatomy")
+        return _generate_on_split(out, split, experts, trials, seed, set_, bank_size, workers, address, json_path)
     params = load_params(anatomy, set_)
     from ..datasets import DEFAULT_DATASET_ID, dataset_dir
 
@@ -74,6 +84,47 @@ def demos_generate(
     if json_path is not None:
         write_json(json_path, report)
     console.print(f"dataset {report['dataset_id']} ({report['n_episodes']} episodes) written under {out}/")
+
+
+def _generate_on_split(out: Path, split: str, experts: int, trials: int, seed: int, set_: list[str] | None,
+                       bank_size: int | None, workers: int, address: str | None, json_path: Path | None) -> None:
+    from .._io import write_json
+    from ..anatomy.bank import DEFAULT_BANK, SPLITS, BankError, BankSpec, read_split
+    from ..experts.bank_cohort import run_bank_cohort, write_bank_cohort
+
+    if split not in SPLITS:
+        fail(f"--split {split!r}: choose one of {', '.join(SPLITS)}")
+    spec = BankSpec(base=load_params(None, set_)) if set_ else DEFAULT_BANK
+    if bank_size is not None:
+        spec = spec.with_size(split, bank_size)
+    try:
+        built = read_split(split, spec)
+    except BankError as exc:
+        fail(f"--split {split}: {exc}")
+    if out.exists() and (not out.is_dir() or any(out.iterdir())):
+        fail(f"--out {out}: already holds files; choose a new folder (nothing was changed)")
+    anatomies = [e.params for e in built.entries]
+    labels = [{"index": e.index, "stratum": e.difficulty.stratum, "score": e.difficulty.score,
+               "retroflexed": e.difficulty.retroflexed, "stenotic": e.difficulty.stenotic,
+               "flexion_angle_deg": e.params.flexion_angle_deg} for e in built.entries]
+    with rollouts(address, workers) if address is not None else nullcontext() as mapper, progress_bar() as bar:
+        task = bar.add_task("expert trials", total=len(anatomies) * experts * trials)
+        episodes = run_bank_cohort(anatomies, experts, trials, seed, workers=workers or None, mapper=mapper,
+                                   progress=lambda a, ep: bar.update(task, advance=1, description=(
+                                       f"anatomy {built.entries[a].index} {ep.metadata['expert']}: {ep.outcome}")))
+    out = prepare_out(out)
+    report = {"split": split, "bank": spec.tag, "experts": experts, "trials": trials, "seed": seed,
+              **write_bank_cohort(out, labels, anatomies, episodes)}
+    write_json(out / "bank_cohort.json", report)
+    if json_path is not None:
+        write_json(json_path, report)
+    table = Table("stratum", "anatomies", "expert success", "impassable", title=f"Expert cohort on the {split} split")
+    for name, block in report["per_stratum"].items():
+        table.add_row(name, str(block["n_anatomies"]), f"{100 * block['success_rate']:.0f} %",
+                      str(block["impassable"]))
+    console.print(table)
+    console.print(f"impassable (no expert trial reached the cavity): {report['impassable'] or 'none'}; wrote "
+                  f"{len(anatomies)} datasets and bank_cohort.json to {out}/")
 
 
 @demos_app.command("stats")

@@ -1,0 +1,90 @@
+"""The synthetic expert cohort on every anatomy of a bank split: one dataset per anatomy and, per difficulty stratum,
+how often the experts pass.
+
+The experts know the anatomy as a clinician does (their motion model follows its centreline), so a canal they do
+not pass in any trial is taken as impassable at this tissue model, not as a bad expert. The rule, applied by the
+report and stated in it: an anatomy is **impassable** when none of its expert trials reaches the cavity; such
+anatomies are listed, never silently dropped, and a per-stratum comparison with an agent leaves them out.
+
+Every trial is seeded as in :func:`~.trials.run_cohort` (the same (expert, trial) seeds on every anatomy), so a
+rerun gives the same episodes; all (anatomy, expert, trial) jobs share one pool (or ``mapper``), in anatomy order
+so that each worker keeps its env for the anatomy's next trial.
+"""
+
+from __future__ import annotations
+
+import os
+from collections.abc import Callable, Iterator, Sequence
+from concurrent.futures import FIRST_COMPLETED, ProcessPoolExecutor, wait
+from pathlib import Path
+from typing import Any
+
+from ..anatomy import AnatomyParams
+from ..datasets import DEFAULT_DATASET_ID, DemoDataset, RecordedEpisode
+from ..envs.cervical_passage import CervicalPassageEnv
+from .cohort import EXPERTS
+from .generate import cohort_report
+from .trials import Mapper, _worker_trial, expert_config
+
+
+def run_bank_cohort(anatomies: Sequence[AnatomyParams], n_experts: int, n_trials: int, seed: int, *,
+                    workers: int | None = None, mapper: Mapper | None = None,
+                    progress: Callable[[int, RecordedEpisode], None] | None = None) -> list[list[RecordedEpisode]]:
+    """Per anatomy, its trials in (expert, trial) order; ``progress(anatomy index, episode)`` as each ends."""
+    if not 1 <= n_experts <= len(EXPERTS):
+        raise ValueError(f"n_experts={n_experts} must be in [1, {len(EXPERTS)}]")
+    jobs = [(a, e, t) for a in range(len(anatomies)) for e in range(n_experts) for t in range(n_trials)]
+    args = [(anatomies[a], e, t, seed) for a, e, t in jobs]
+    out: list[dict[tuple[int, int], RecordedEpisode]] = [{} for _ in anatomies]
+    for i, res in _run(args, workers or min(2, os.cpu_count() or 1), mapper):
+        a, e, t = jobs[i]
+        out[a][(e, t)] = res
+        if progress is not None:
+            progress(a, res)
+    return [[d[k] for k in sorted(d)] for d in out]
+
+
+def _run(args: list[tuple[Any, ...]], workers: int, mapper: Mapper | None) -> Iterator[tuple[int, RecordedEpisode]]:
+    if mapper is not None:
+        yield from mapper(_worker_trial, args)
+    elif workers <= 1:
+        for i, a in enumerate(args):
+            yield i, _worker_trial(*a)
+    else:
+        with ProcessPoolExecutor(max_workers=workers) as pool:
+            running = {pool.submit(_worker_trial, *a): i for i, a in enumerate(args)}
+            while running:
+                done, _ = wait(running, return_when=FIRST_COMPLETED)
+                for f in done:
+                    yield running.pop(f), f.result()
+
+
+def write_bank_cohort(root: str | Path, labels: Sequence[dict[str, Any]], anatomies: Sequence[AnatomyParams],
+                      episodes: Sequence[Sequence[RecordedEpisode]]) -> dict[str, Any]:
+    """One dataset per anatomy (``root/anatomy_NNN``) and the report: per anatomy and per stratum the experts'
+    success rate and metrics; the impassable anatomies (see the module doc)."""
+    root = Path(root)
+    rows = []
+    for label, params, eps in zip(labels, anatomies, episodes, strict=True):
+        env = CervicalPassageEnv(params, config=expert_config())
+        ds = DemoDataset.create(root / f"anatomy_{label['index']:03d}", env, dataset_id=DEFAULT_DATASET_ID,
+                                description="Synthetic expert cohort (hysteroguide) on one anatomy of the bank; "
+                                            "not recorded from clinicians.")
+        ds.append(list(eps))
+        env.close()
+        rep = cohort_report(list(eps))["cohort"]
+        rows.append({**label, "n_trials": len(eps), "success_rate": rep["success_rate"],
+                     "impassable": not any(ep.outcome == "success" for ep in eps),
+                     **{k: rep[k]["median"] for k in ("max_force_N", "integral_force_Ns", "execution_time_s",
+                                                       "force_fft")}})
+    strata: dict[str, Any] = {}
+    for stratum in ("easy", "medium", "hard"):
+        mine = [r for r in rows if r["stratum"] == stratum]
+        if mine:
+            strata[stratum] = {"n_anatomies": len(mine), "impassable": sum(r["impassable"] for r in mine),
+                               "success_rate": sum(r["success_rate"] * r["n_trials"] for r in mine)
+                               / sum(r["n_trials"] for r in mine)}
+    return {"rule": "impassable: no expert trial on the anatomy reaches the cavity; listed, and left out of a "
+                    "per-stratum comparison with an agent",
+            "n_anatomies": len(rows), "per_stratum": strata, "per_anatomy": rows,
+            "impassable": [r["index"] for r in rows if r["impassable"]]}
