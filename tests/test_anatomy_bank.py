@@ -339,3 +339,28 @@ def test_the_expert_cohort_on_a_bank_split(tmp_path, small_params):
     (ref,) = run_cohort(bank[1], 1, 1, 0, workers=1)
     np.testing.assert_array_equal(stored[0].actions, ref.actions.astype(stored[0].actions.dtype))
     assert stored.env_settings["anatomy"]["flexion_angle_deg"] == bank[1].flexion_angle_deg
+    # a policy beside that cohort, per stratum
+    import torch
+
+    from hysteroguide.agents import save_policy
+    from hysteroguide.agents.networks import TanhGaussianPolicy
+    from hysteroguide.envs.cervical_passage import CervicalPassageEnv
+    from hysteroguide.envs.config import EnvConfig
+    from hysteroguide.envs.settings import env_settings
+
+    torch.manual_seed(0)
+    env = CervicalPassageEnv(small_params, config=EnvConfig(max_episode_time_s=2.0))
+    policy = save_policy(tmp_path / "policy.pt", TanhGaussianPolicy(12, 5, (16, 16)), obs_dim=12, act_dim=5,
+                         hidden_sizes=(16, 16), log_std_bounds=(-20.0, 2.0), env_settings=env_settings(env))
+    ev = tmp_path / "eval"
+    r = CliRunner().invoke(app, ["evaluate", "--policy", str(policy), "--split", "validation", "--bank-size", "2",
+                                 "--episodes", "1", "--experts", str(out), "--out", str(ev), *COARSE])
+    assert r.exit_code == 0, r.output
+    comparison = json.loads((ev / "summary.json").read_text())["comparison"]
+    assert comparison["left_out_impassable"] == report["impassable"]
+    blocks = comparison["per_stratum"].values()
+    assert sum(b["n_anatomies"] for b in blocks) == 2 - len(report["impassable"])
+    assert all({"wins", "comparison", "agent", "experts"} <= set(b) for b in blocks)
+    r = CliRunner().invoke(app, ["evaluate", "--policy", str(policy), "--split", "validation", "--bank-size", "2",
+                                 "--experts", str(tmp_path), "--out", str(tmp_path / "ev2"), *COARSE])
+    assert r.exit_code == 2 and "bank_cohort.json" in r.output and not (tmp_path / "ev2").exists()

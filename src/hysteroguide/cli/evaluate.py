@@ -94,10 +94,10 @@ def evaluate(
         fail(f"--out {out}: already holds files; choose a new folder (nothing was changed)")
     check_address(address)
     if split is not None:
-        if anatomy is not None or experts is not None:
-            fail("--split evaluates on the bank's anatomies: it takes no --anatomy or --experts (the expert cohort "
-                 "across the bank is not built yet)")
-        return _evaluate_split(policy, out, split, episodes, seed, set_, bank_size, workers, address, json_path)
+        if anatomy is not None:
+            fail("--split evaluates on the bank's anatomies: it takes no --anatomy")
+        return _evaluate_split(policy, out, split, episodes, seed, set_, bank_size, workers, address, json_path,
+                               experts)
     expert_metrics = None
     if experts is not None:
         from ..datasets import DatasetError, load_demos
@@ -127,8 +127,10 @@ def evaluate(
 
 
 def _evaluate_split(policy: Path, out: Path, split: str, episodes: int, seed: int, set_: list[str] | None,
-                    bank_size: int | None, workers: int, address: str | None, json_path: Path | None) -> None:
-    """``evaluate --split``: every anatomy of the split, ``episodes`` starts each; summary.json per stratum."""
+                    bank_size: int | None, workers: int, address: str | None, json_path: Path | None,
+                    experts: Path | None) -> None:
+    """``evaluate --split``: every anatomy of the split, ``episodes`` starts each; summary.json per stratum (and,
+    with ``--experts`` = a ``demos generate --split`` folder, the comparison per stratum)."""
     import torch
 
     from .._io import write_json
@@ -147,14 +149,33 @@ def _evaluate_split(policy: Path, out: Path, split: str, episodes: int, seed: in
         built = read_split(split, spec)
     except BankError as exc:
         fail(f"--split {split}: {exc}")
+    if experts is not None and not (experts / "bank_cohort.json").is_file():
+        fail(f"--experts {experts}: no bank_cohort.json (with --split, a 'demos generate --split {split} --out DIR' "
+             f"folder)")
     pol, _ = _load_policy_env(policy, None)
     with rollouts(address, workers) as mapper, progress_bar() as bar:
         task = bar.add_task(f"{split} anatomies × {episodes} starts", total=episodes * len(built.entries))
         summary, evaluations = evaluate_on_bank(pol, dict(pol.env_settings), built.entries, episodes, seed=seed,
                                                 progress=lambda d, t: bar.update(task, completed=d), mapper=mapper)
+    comparison = None
+    if experts is not None:
+        from ..datasets import DatasetError
+        from ..evaluation.bank import compare_on_bank
+
+        try:
+            comparison = compare_on_bank(built.entries, evaluations, experts)
+        except (ValueError, DatasetError) as exc:
+            fail(f"--experts {experts}: {exc}")
     for entry, ev in zip(built.entries, evaluations, strict=True):
         ev.save(out / f"anatomy_{entry.index:03d}")
     summary = {"policy": str(policy), "split": split, "bank": spec.tag, **summary}
+    if comparison is not None:
+        summary["comparison"] = comparison
+        for name, c in comparison["per_stratum"].items():
+            console.print(f"{name}: better than the experts on {c['wins']} of 4 metrics ("
+                          + ", ".join(f"{k} → {v['better']}" for k, v in c["comparison"].items()) + ")")
+        if comparison["left_out_impassable"]:
+            console.print(f"left out (impassable for the experts): {comparison['left_out_impassable']}")
     write_json(out / "summary.json", summary)
     if json_path is not None:
         write_json(json_path, summary)

@@ -7,7 +7,9 @@ seeded by (seed, anatomy index), so a rerun (or the same anatomy in another orde
 
 from __future__ import annotations
 
+import json
 from collections.abc import Callable, Sequence
+from pathlib import Path
 from typing import Any
 
 import numpy as np
@@ -60,3 +62,37 @@ def evaluate_on_bank(policy: Callable[[np.ndarray], np.ndarray], settings: dict[
                "overall": paper_summary([m for ev in evaluations for m in ev.metrics]),
                "per_stratum": per_stratum, "per_anatomy": rows}
     return summary, evaluations
+
+
+def compare_on_bank(entries: Sequence[BankEntry], evaluations: Sequence[Evaluation], experts_root: str | Path
+                    ) -> dict[str, Any]:
+    """Per stratum, the agent's attempts against the expert cohort's on the same anatomies (``demos generate
+    --split``: ``experts_root/anatomy_NNN`` and ``bank_cohort.json``), leaving out the anatomies that report
+    calls impassable (no expert trial reached the cavity) -- named in the result, never dropped silently."""
+    from ..datasets import load_demos
+    from ..metrics import attempt_metrics
+    from .compare import compare_cohorts
+
+    root = Path(experts_root)
+    report_path = root / "bank_cohort.json"
+    try:
+        report = json.loads(report_path.read_text())
+    except (FileNotFoundError, json.JSONDecodeError) as exc:
+        raise ValueError(f"{report_path}: not a bank cohort ('demos generate --split ... --out {root}'): "
+                         f"{exc}") from None
+    impassable = set(report.get("impassable", []))
+    have = {row["index"] for row in report.get("per_anatomy", [])}
+    missing = sorted(e.index for e in entries if e.index not in have)
+    if missing:
+        raise ValueError(f"{report_path}: the cohort has no trials on anatomies {missing} of this split")
+    out: dict[str, Any] = {"experts": str(root), "left_out_impassable": sorted(impassable), "per_stratum": {}}
+    for stratum in STRATA:
+        mine = [(e, ev) for e, ev in zip(entries, evaluations, strict=True)
+                if e.difficulty.stratum == stratum and e.index not in impassable]
+        if not mine:
+            continue
+        agent = [m for _, ev in mine for m in ev.metrics]
+        experts = [attempt_metrics(t) for e, _ in mine
+                   for t in load_demos(root / f"anatomy_{e.index:03d}").trajectories()]
+        out["per_stratum"][stratum] = {"n_anatomies": len(mine), **compare_cohorts(agent, experts)}
+    return out
