@@ -126,3 +126,19 @@ def rollouts(address: str | None, workers: int) -> Iterator:
         except RayUnavailable as exc:
             fail(str(exc) if str(exc).startswith("--address") else f"--address {address}: {exc}")
         yield mapper
+
+
+def read_bank_split(option: str, split: str, set_: list[str] | None, size: int | None):
+    """(spec, built split) of ``--OPTION SPLIT``: the bank of ``--set`` (its mesh fields, as when it was built; the
+    default bank without) at the hidden ``--bank-size``; a bad name or an unbuilt split is a one-line error."""
+    from ..anatomy.bank import DEFAULT_BANK, SPLITS, BankError, BankSpec, read_split
+
+    if split not in SPLITS:
+        fail(f"{option} {split!r}: choose one of {', '.join(SPLITS)}")
+    spec = BankSpec(base=load_params(None, set_)) if set_ else DEFAULT_BANK
+    if size is not None:
+        spec = spec.with_size(split, size)
+    try:
+        return spec, read_split(split, spec)
+    except BankError as exc:
+        fail(f"{option} {split}: {exc}")

@@ -21,6 +21,7 @@ from ._common import (
     load_params,
     prepare_out,
     progress_bar,
+    read_bank_split,
     rollouts,
 )
 
@@ -89,18 +90,9 @@ def demos_generate(
 def _generate_on_split(out: Path, split: str, experts: int, trials: int, seed: int, set_: list[str] | None,
                        bank_size: int | None, workers: int, address: str | None, json_path: Path | None) -> None:
     from .._io import write_json
-    from ..anatomy.bank import DEFAULT_BANK, SPLITS, BankError, BankSpec, read_split
     from ..experts.bank_cohort import run_bank_cohort, write_bank_cohort
 
-    if split not in SPLITS:
-        fail(f"--split {split!r}: choose one of {', '.join(SPLITS)}")
-    spec = BankSpec(base=load_params(None, set_)) if set_ else DEFAULT_BANK
-    if bank_size is not None:
-        spec = spec.with_size(split, bank_size)
-    try:
-        built = read_split(split, spec)
-    except BankError as exc:
-        fail(f"--split {split}: {exc}")
+    spec, built = read_bank_split("--split", split, set_, bank_size)
     if out.exists() and (not out.is_dir() or any(out.iterdir())):
         fail(f"--out {out}: already holds files; choose a new folder (nothing was changed)")
     anatomies = [e.params for e in built.entries]

@@ -20,6 +20,7 @@ from ._common import (
     fail,
     load_params,
     progress_bar,
+    read_bank_split,
     rollouts,
 )
 
@@ -134,21 +135,12 @@ def _evaluate_split(policy: Path, out: Path, split: str, episodes: int, seed: in
     import torch
 
     from .._io import write_json
-    from ..anatomy.bank import DEFAULT_BANK, SPLITS, BankError, BankSpec, read_split
     from ..evaluation.bank import evaluate_on_bank
 
     torch.set_num_threads(1)
-    if split not in SPLITS:
-        fail(f"--split {split!r}: choose one of {', '.join(SPLITS)}")
     if not 1 <= episodes <= 10_000:
         fail(f"--episodes {episodes} must be in [1, 10000]")
-    spec = BankSpec(base=load_params(None, set_)) if set_ else DEFAULT_BANK
-    if bank_size is not None:
-        spec = spec.with_size(split, bank_size)
-    try:
-        built = read_split(split, spec)
-    except BankError as exc:
-        fail(f"--split {split}: {exc}")
+    spec, built = read_bank_split("--split", split, set_, bank_size)
     if experts is not None and not (experts / "bank_cohort.json").is_file():
         fail(f"--experts {experts}: no bank_cohort.json (with --split, a 'demos generate --split {split} --out DIR' "
              f"folder)")

@@ -8,7 +8,18 @@ from typing import Annotated
 import typer
 
 from ..anatomy import AnatomyParams
-from ._common import AnatomyOpt, OutOpt, SetOpt, build, console, fail, load_params, progress_bar, training_bar
+from ._common import (
+    AnatomyOpt,
+    OutOpt,
+    SetOpt,
+    build,
+    console,
+    fail,
+    load_params,
+    progress_bar,
+    read_bank_split,
+    training_bar,
+)
 
 
 def train(
@@ -117,18 +128,9 @@ def train(
 
 def _bank_randomization(split: str, set_: list[str] | None, size: int | None):
     """The env's randomisation over a built split of the anatomy bank (a one-line error when it is not built)."""
-    from ..anatomy.bank import DEFAULT_BANK, SPLITS, BankError, BankSpec, read_split
     from ..envs.config import AnatomyRandomization
 
-    if split not in SPLITS:
-        fail(f"--anatomies {split!r}: choose one of {', '.join(SPLITS)}")
-    spec = BankSpec(base=load_params(None, set_)) if set_ else DEFAULT_BANK
-    if size is not None:
-        spec = spec.with_size(split, size)
-    try:
-        built = read_split(split, spec)
-    except BankError as exc:
-        fail(f"--anatomies {split}: {exc}")
+    spec, built = read_bank_split("--anatomies", split, set_, size)
     return AnatomyRandomization.from_bank([e.params for e in built.entries], f"{spec.tag} {split}")
 
 

@@ -173,7 +173,7 @@ def run_sweep(spec: SweepSpec, spec_text: str, out: str | Path, *, address: str 
     check_out(out, spec_text, resume)
     optuna = spec.search == "optuna"
     trials = spec.trials() if not optuna else []
-    if optuna:  # what the proposals can touch: the anatomies of every list value (ranges stay off anatomy meshes)
+    if optuna:  # the first point's anatomy and cohort; a proposal with another anatomy meshes it in its trial
         prepare([spec.trial(0, {k: (v[0] if isinstance(v, tuple) else v.low) for k, v in spec.parameters.items()},
                             spec.seeds[0])], progress)
     else:
