@@ -310,6 +310,9 @@ def assemble_contact(cnodes, cw, cpoint, ct, cgap, centre, axis, radius, local, 
                 slot[nd] = ns
                 nodes[ns] = nd
                 ns += 1
+    nodes[:ns].sort()  # ascending: the compliance block below is read in memory order
+    for s in range(ns):
+        slot[nodes[s]] = s
     for i in range(k):
         t = ct[i]
         cx, cy, cz = centre[0] - t * axis[0], centre[1] - t * axis[1], centre[2] - t * axis[2]
@@ -353,27 +356,38 @@ def assemble_contact(cnodes, cw, cpoint, ct, cgap, centre, axis, radius, local, 
         for a in range(3):
             b[3 * i + a] = frames[i, a, 0] * ux + frames[i, a, 1] * uy + frames[i, a, 2] * uz
         b[3 * i] += cgap[i] / dt
-    # T = G A^-1 restricted to the involved nodes (rows contiguous), then W = T G^T + scope term. Per candidate
-    # first P = sum_m w_m C[node_m block, involved] (3 x 3ns), then its 3 rows T = frames P.
-    T = np.zeros((3 * k, 3 * ns))
-    P = np.empty((3, 3 * ns))
+    # A^-1 among the involved nodes, gathered once into a compact block (3ns x 3ns; issue 16: reading the
+    # 37 MB compliance rows in the loops below jumped between pages at every access), then
+    # T = G A^-1 restricted to the involved nodes: per candidate P = sum_m w_m Csub[node_m block, :] (3 x 3ns),
+    # its 3 rows T = frames P; then W = T G^T + scope term.
+    m3 = 3 * ns
+    Cs = np.empty((m3, m3))
+    for s in range(ns):
+        rb = 3 * local[nodes[s]]
+        for a in range(3):
+            src = rb + a
+            dst = 3 * s + a
+            for q in range(ns):
+                cb = 3 * nodes[q]
+                Cs[dst, 3 * q] = C[src, cb]
+                Cs[dst, 3 * q + 1] = C[src, cb + 1]
+                Cs[dst, 3 * q + 2] = C[src, cb + 2]
+    T = np.zeros((3 * k, m3))
+    P = np.empty((3, m3))
     for i in range(k):
         P[:, :] = 0.0
         for m in range(12):
             w = cw[i, m]
             if w == 0.0:
                 continue
-            base = 3 * cnodes[i, m]
-            for s in range(ns):
-                cb = 3 * local[nodes[s]]
-                for c in range(3):  # C[cb + c, base : base + 3] is contiguous
-                    P[0, 3 * s + c] += w * C[cb + c, base]
-                    P[1, 3 * s + c] += w * C[cb + c, base + 1]
-                    P[2, 3 * s + c] += w * C[cb + c, base + 2]
+            sb = 3 * slot[cnodes[i, m]]
+            for a in range(3):
+                for c in range(m3):
+                    P[a, c] += w * Cs[sb + a, c]
         for a in range(3):
             row = 3 * i + a
             e0, e1, e2 = frames[i, a, 0], frames[i, a, 1], frames[i, a, 2]
-            for c in range(3 * ns):
+            for c in range(m3):
                 T[row, c] = e0 * P[0, c] + e1 * P[1, c] + e2 * P[2, c]
     W = np.empty((3 * k, 3 * k))
     for i in range(k):
@@ -496,8 +510,8 @@ def pgs_friction(W, b, mu, lam, max_sweeps, tol):
                     t2 = 0.0
             d0, d1, d2 = n_new - old0, t1 - old1, t2 - old2
             if d0 != 0.0 or d1 != 0.0 or d2 != 0.0:
-                for r in range(u.shape[0]):
-                    u[r] += W[r, r0] * d0 + W[r, r1] * d1 + W[r, r2] * d2
+                for r in range(u.shape[0]):  # W is symmetric: its rows (contiguous) are its columns
+                    u[r] += W[r0, r] * d0 + W[r1, r] * d1 + W[r2, r] * d2
                 lam[r0], lam[r1], lam[r2] = n_new, t1, t2
             change = max(change, abs(d0), abs(d1), abs(d2))
             scale = max(scale, abs(n_new))

@@ -47,140 +47,184 @@ def element_stiffness(rest: np.ndarray, tets: np.ndarray, young: np.ndarray, nu:
     return K, Dm_inv, vol
 
 
-@njit(cache=_CACHE)
-def _quat_to_mat(q, R):
-    w, x, y, z = q[0], q[1], q[2], q[3]
-    R[0, 0] = 1 - 2 * (y * y + z * z)
-    R[0, 1] = 2 * (x * y - w * z)
-    R[0, 2] = 2 * (x * z + w * y)
-    R[1, 0] = 2 * (x * y + w * z)
-    R[1, 1] = 1 - 2 * (x * x + z * z)
-    R[1, 2] = 2 * (y * z - w * x)
-    R[2, 0] = 2 * (x * z - w * y)
-    R[2, 1] = 2 * (y * z + w * x)
-    R[2, 2] = 1 - 2 * (x * x + y * y)
-
-
-@njit(cache=_CACHE)
-def _extract_rotation(A, q, R, max_iter):
-    """Rotation of A, warm-started from quaternion q (Mueller et al. 2016, robust for inverted elements)."""
+@njit(cache=_CACHE, fastmath=True, inline="always")
+def _polar_rotation(quats, e, f00, f01, f02, f10, f11, f12, f20, f21, f22, max_iter):
+    """Rotation of F (scalars, row-major), warm-started from and written back to the quaternion quats[e]
+    (Mueller et al. 2016, robust for inverted elements). Returns R row-major as 9 scalars. Scalars throughout
+    (issue 16): with arrays and calls per element the rotation cost more than the rest of the force pass."""
+    q0, q1, q2, q3 = quats[e, 0], quats[e, 1], quats[e, 2], quats[e, 3]
     for _ in range(max_iter):
-        _quat_to_mat(q, R)
-        ox = oy = oz = 0.0
-        den = 0.0
-        for c in range(3):
-            rx, ry, rz = R[0, c], R[1, c], R[2, c]
-            ax, ay, az = A[0, c], A[1, c], A[2, c]
-            ox += ry * az - rz * ay
-            oy += rz * ax - rx * az
-            oz += rx * ay - ry * ax
-            den += rx * ax + ry * ay + rz * az
-        s = 1.0 / (abs(den) + 1e-9)
-        ox *= s
-        oy *= s
-        oz *= s
-        w = np.sqrt(ox * ox + oy * oy + oz * oz)
-        if w < 1e-7:  # rad; warm-started elements converge in one or two iterations
+        r00, r01, r02 = 1 - 2 * (q2 * q2 + q3 * q3), 2 * (q1 * q2 - q0 * q3), 2 * (q1 * q3 + q0 * q2)
+        r10, r11, r12 = 2 * (q1 * q2 + q0 * q3), 1 - 2 * (q1 * q1 + q3 * q3), 2 * (q2 * q3 - q0 * q1)
+        r20, r21, r22 = 2 * (q1 * q3 - q0 * q2), 2 * (q2 * q3 + q0 * q1), 1 - 2 * (q1 * q1 + q2 * q2)
+        # omega = sum_c R[:, c] x F[:, c] / |sum_c R[:, c] . F[:, c]|
+        ox = (r10 * f20 - r20 * f10) + (r11 * f21 - r21 * f11) + (r12 * f22 - r22 * f12)
+        oy = (r20 * f00 - r00 * f20) + (r21 * f01 - r01 * f21) + (r22 * f02 - r02 * f22)
+        oz = (r00 * f10 - r10 * f00) + (r01 * f11 - r11 * f01) + (r02 * f12 - r12 * f02)
+        den = (r00 * f00 + r10 * f10 + r20 * f20) + (r01 * f01 + r11 * f11 + r21 * f21) + \
+            (r02 * f02 + r12 * f12 + r22 * f22)
+        sc = 1.0 / (abs(den) + 1e-9)
+        ox *= sc
+        oy *= sc
+        oz *= sc
+        w2 = ox * ox + oy * oy + oz * oz
+        if w2 < 1e-14:  # |omega| < 1e-7 rad; warm-started elements converge in one or two iterations
             break
-        h = 0.5 * w
-        sh = np.sin(h) / w
-        dq0, dq1, dq2, dq3 = np.cos(h), ox * sh, oy * sh, oz * sh
-        q0, q1, q2, q3 = q[0], q[1], q[2], q[3]
+        h2 = 0.25 * w2  # (|omega| / 2)^2
+        if h2 < 1e-6:  # Taylor series of cos h and sin(h)/|omega| (to 1e-19 here): no sqrt, sin, cos
+            ch = 1.0 - h2 * (0.5 - h2 * (1.0 / 24.0))
+            sh = 0.5 * (1.0 - h2 * (1.0 / 6.0 - h2 * (1.0 / 120.0)))
+        else:
+            w = np.sqrt(w2)
+            ch = np.cos(0.5 * w)
+            sh = np.sin(0.5 * w) / w
+        dq0, dq1, dq2, dq3 = ch, ox * sh, oy * sh, oz * sh
         n0 = dq0 * q0 - dq1 * q1 - dq2 * q2 - dq3 * q3
         n1 = dq0 * q1 + dq1 * q0 + dq2 * q3 - dq3 * q2
         n2 = dq0 * q2 - dq1 * q3 + dq2 * q0 + dq3 * q1
         n3 = dq0 * q3 + dq1 * q2 - dq2 * q1 + dq3 * q0
-        nn = np.sqrt(n0 * n0 + n1 * n1 + n2 * n2 + n3 * n3)
-        q[0], q[1], q[2], q[3] = n0 / nn, n1 / nn, n2 / nn, n3 / nn
-    _quat_to_mat(q, R)
+        nn = 1.0 / np.sqrt(n0 * n0 + n1 * n1 + n2 * n2 + n3 * n3)
+        q0, q1, q2, q3 = n0 * nn, n1 * nn, n2 * nn, n3 * nn
+    quats[e, 0], quats[e, 1], quats[e, 2], quats[e, 3] = q0, q1, q2, q3
+    return (1 - 2 * (q2 * q2 + q3 * q3), 2 * (q1 * q2 - q0 * q3), 2 * (q1 * q3 + q0 * q2),
+            2 * (q1 * q2 + q0 * q3), 1 - 2 * (q1 * q1 + q3 * q3), 2 * (q2 * q3 - q0 * q1),
+            2 * (q1 * q3 - q0 * q2), 2 * (q2 * q3 + q0 * q1), 1 - 2 * (q1 * q1 + q2 * q2))
+
+
+@njit(cache=_CACHE)
+def element_lame(young, nu, vol):
+    """(M, 2) per element: V lambda and V mu (volume times the Lamé parameters), all the force pass reads of
+    the material: K_e u = V B^T D B u = V sigma(eps(u)) g for linear tetrahedra."""
+    m = young.shape[0]
+    out = np.empty((m, 2))
+    for e in range(m):
+        out[e, 0] = vol[e] * young[e] * nu / ((1 + nu) * (1 - 2 * nu))
+        out[e, 1] = vol[e] * young[e] / (2 * (1 + nu))
+    return out
 
 
 @njit(cache=_CACHE, fastmath=True, inline="always")
-def _local_displacement(e, x, rest, tets, Dm_inv, quats, F, R, loc, max_iter):
-    """R_e (warm-started polar rotation of F = Ds Dm^-1) and loc = R_e^T x_e - X_e (12,), the element's
-    displacement in its unrotated frame."""
+def _corotated_strain(e, x, tets, Dm_inv, quats, R, eps, max_iter):
+    """R_e (warm-started polar rotation of F = Ds Dm^-1, into R) and the small strain of the element in its
+    unrotated frame, eps = sym(R^T F) - I, as (xx, yy, zz, yz, xz, xy) (tensor components, not engineering
+    shears).
+
+    For linear tetrahedra the unrotated displacement u_a = R^T x_a - X_a has the gradient sum_a u_a g_a^T =
+    R^T F - I (sum_a X_a g_a^T = I), so this is the strain of R_e^T x_e - X_e without forming it."""
+    n0, n1, n2, n3 = tets[e, 0], tets[e, 1], tets[e, 2], tets[e, 3]
+    ax, ay, az = x[n1, 0] - x[n0, 0], x[n1, 1] - x[n0, 1], x[n1, 2] - x[n0, 2]
+    bx, by, bz = x[n2, 0] - x[n0, 0], x[n2, 1] - x[n0, 1], x[n2, 2] - x[n0, 2]
+    cx, cy, cz = x[n3, 0] - x[n0, 0], x[n3, 1] - x[n0, 1], x[n3, 2] - x[n0, 2]
+    d00, d01, d02 = Dm_inv[e, 0, 0], Dm_inv[e, 0, 1], Dm_inv[e, 0, 2]
+    d10, d11, d12 = Dm_inv[e, 1, 0], Dm_inv[e, 1, 1], Dm_inv[e, 1, 2]
+    d20, d21, d22 = Dm_inv[e, 2, 0], Dm_inv[e, 2, 1], Dm_inv[e, 2, 2]
+    f00, f01, f02 = ax * d00 + bx * d10 + cx * d20, ax * d01 + bx * d11 + cx * d21, ax * d02 + bx * d12 + cx * d22
+    f10, f11, f12 = ay * d00 + by * d10 + cy * d20, ay * d01 + by * d11 + cy * d21, ay * d02 + by * d12 + cy * d22
+    f20, f21, f22 = az * d00 + bz * d10 + cz * d20, az * d01 + bz * d11 + cz * d21, az * d02 + bz * d12 + cz * d22
+    r00, r01, r02, r10, r11, r12, r20, r21, r22 = _polar_rotation(quats, e, f00, f01, f02, f10, f11, f12, f20,
+                                                                  f21, f22, max_iter)
+    R[0, 0], R[0, 1], R[0, 2] = r00, r01, r02
+    R[1, 0], R[1, 1], R[1, 2] = r10, r11, r12
+    R[2, 0], R[2, 1], R[2, 2] = r20, r21, r22
+    # G = R^T F: only its symmetric part is needed
+    eps[0] = r00 * f00 + r10 * f10 + r20 * f20 - 1.0
+    eps[1] = r01 * f01 + r11 * f11 + r21 * f21 - 1.0
+    eps[2] = r02 * f02 + r12 * f12 + r22 * f22 - 1.0
+    eps[3] = 0.5 * ((r01 * f02 + r11 * f12 + r21 * f22) + (r02 * f01 + r12 * f11 + r22 * f21))
+    eps[4] = 0.5 * ((r00 * f02 + r10 * f12 + r20 * f22) + (r02 * f00 + r12 * f10 + r22 * f20))
+    eps[5] = 0.5 * ((r00 * f01 + r10 * f11 + r20 * f21) + (r01 * f00 + r11 * f10 + r21 * f20))
+
+
+@njit(cache=_CACHE, fastmath=True, inline="always")
+def _scatter_stress(e, tets, Dm_inv, lame, R, eps, out):
+    """out_a -= V R sigma(eps) g_a for the element's four nodes (= R_e K_e u for the strain of u), with
+    sigma = lambda tr(eps) I + 2 mu eps and g_a the shape-function gradients (rows of Dm^-1; g_0 = -sum)."""
+    lv, mv = lame[e, 0], lame[e, 1]
+    tr = lv * (eps[0] + eps[1] + eps[2])
+    s00 = tr + 2.0 * mv * eps[0]
+    s11 = tr + 2.0 * mv * eps[1]
+    s22 = tr + 2.0 * mv * eps[2]
+    s12 = 2.0 * mv * eps[3]
+    s02 = 2.0 * mv * eps[4]
+    s01 = 2.0 * mv * eps[5]
+    # P = R sigma (sigma symmetric)
+    p00 = R[0, 0] * s00 + R[0, 1] * s01 + R[0, 2] * s02
+    p01 = R[0, 0] * s01 + R[0, 1] * s11 + R[0, 2] * s12
+    p02 = R[0, 0] * s02 + R[0, 1] * s12 + R[0, 2] * s22
+    p10 = R[1, 0] * s00 + R[1, 1] * s01 + R[1, 2] * s02
+    p11 = R[1, 0] * s01 + R[1, 1] * s11 + R[1, 2] * s12
+    p12 = R[1, 0] * s02 + R[1, 1] * s12 + R[1, 2] * s22
+    p20 = R[2, 0] * s00 + R[2, 1] * s01 + R[2, 2] * s02
+    p21 = R[2, 0] * s01 + R[2, 1] * s11 + R[2, 2] * s12
+    p22 = R[2, 0] * s02 + R[2, 1] * s12 + R[2, 2] * s22
+    f0x = f0y = f0z = 0.0
+    for a in range(3):
+        ga0, ga1, ga2 = Dm_inv[e, a, 0], Dm_inv[e, a, 1], Dm_inv[e, a, 2]
+        fx = p00 * ga0 + p01 * ga1 + p02 * ga2
+        fy = p10 * ga0 + p11 * ga1 + p12 * ga2
+        fz = p20 * ga0 + p21 * ga1 + p22 * ga2
+        na = tets[e, a + 1]
+        out[na, 0] -= fx
+        out[na, 1] -= fy
+        out[na, 2] -= fz
+        f0x += fx
+        f0y += fy
+        f0z += fz
     n0 = tets[e, 0]
-    for r in range(3):
-        for c in range(3):
-            acc = 0.0
-            for k in range(3):
-                acc += (x[tets[e, k + 1], r] - x[n0, r]) * Dm_inv[e, k, c]
-            F[r, c] = acc
-    _extract_rotation(F, quats[e], R, max_iter)
-    for a in range(4):
-        na = tets[e, a]
-        for i in range(3):
-            acc = 0.0
-            for r in range(3):
-                acc += R[r, i] * x[na, r]
-            loc[3 * a + i] = acc - rest[na, i]
-
-
-@njit(cache=_CACHE, fastmath=True, inline="always")
-def _scatter_force(e, tets, K, R, loc, fl, out):
-    """out -= R_e K_e loc."""
-    for i in range(12):
-        acc = 0.0
-        for j in range(12):
-            acc += K[e, i, j] * loc[j]
-        fl[i] = acc
-    for a in range(4):
-        na = tets[e, a]
-        for r in range(3):
-            acc = 0.0
-            for i in range(3):
-                acc += R[r, i] * fl[3 * a + i]
-            out[na, r] -= acc
+    out[n0, 0] += f0x
+    out[n0, 1] += f0y
+    out[n0, 2] += f0z
 
 
 @njit(cache=_CACHE, fastmath=True)
-def corotational_forces(x, rest, tets, K, Dm_inv, quats, out, max_iter):
-    """out = sum_e -R_e K_e (R_e^T x_e - X_e); updates the per-element rotation quaternions (warm start).
+def corotational_forces(x, tets, Dm_inv, lame, quats, out, max_iter):
+    """out = sum_e -R_e K_e (R_e^T x_e - X_e), from each element's corotated strain and stress (issue 16: the
+    12 x 12 K_e product read 1.2 kB per element; this reads 11 numbers of material and shape); updates the
+    per-element rotation quaternions (warm start).
 
     ``max_iter`` caps the rotation iterations per element: during time stepping the warm start is one step old
     and 3 iterations track it (peak forces agree with the converged rotation to 1e-4 N); static queries
     converge fully."""
     out[:] = 0.0
-    F = np.empty((3, 3))
     R = np.empty((3, 3))
-    loc = np.empty(12)
-    fl = np.empty(12)
+    eps = np.empty(6)
     for e in range(tets.shape[0]):
-        _local_displacement(e, x, rest, tets, Dm_inv, quats, F, R, loc, max_iter)
-        _scatter_force(e, tets, K, R, loc, fl, out)
+        _corotated_strain(e, x, tets, Dm_inv, quats, R, eps, max_iter)
+        _scatter_stress(e, tets, Dm_inv, lame, R, eps, out)
 
 
 @njit(cache=_CACHE, fastmath=True)
-def viscoelastic_forces(x, rest, tets, K, Dm_inv, quats, out, max_iter, hist, u_prev, decay, gain, g_inf, update,
+def viscoelastic_forces(x, tets, Dm_inv, lame, quats, out, max_iter, hist, eps_prev, decay, gain, g_inf, update,
                         predict):
-    """Generalized-Maxwell co-rotational forces (physics/tissue.py): K is the instantaneous stiffness (E0).
+    """Generalized-Maxwell co-rotational forces (physics/tissue.py): ``lame`` holds the instantaneous (E0)
+    moduli.
 
-    Per element the local displacement u = R^T x - X (the unrotated frame: objective, no rotation of history).
-    With ``update`` (once per time level) each branch's history s_i (M, B, 12; displacement units, so that
-    K s_i is the branch's force) takes the strain increment since the last level,
-    s_i <- a_i s_i + b_i g_i (u - u_prev), and u_prev <- u. The force for the coming step is
-    -R K (g_inf u + sum_i a_i s_i) with ``predict`` (the explicit part of the coming step; the rest of the
-    step's response, c K du, is the implicit matrix's), else the force at this level, -R K (g_inf u + sum_i s_i)."""
+    Per element the strain eps of the local displacement u = R^T x - X (the unrotated frame: objective, no
+    rotation of history). With ``update`` (once per time level) each branch's history s_i (M, B, 6; a strain,
+    so that sigma(s_i) is the branch's stress) takes the strain increment since the last level,
+    s_i <- a_i s_i + b_i g_i (eps - eps_prev), and eps_prev <- eps. The force for the coming step is that of the
+    strain g_inf eps + sum_i a_i s_i with ``predict`` (the explicit part of the coming step; the rest of the
+    step's response, c K du, is the implicit matrix's), else the force at this level, of g_inf eps + sum_i s_i.
+    (Strains instead of the 12 nodal displacements of before: K_e s = V B^T D B s depends on s only through its
+    strain B s, so the forces are the same.)"""
     out[:] = 0.0
-    F = np.empty((3, 3))
     R = np.empty((3, 3))
-    loc = np.empty(12)
-    eff = np.empty(12)
-    fl = np.empty(12)
+    eps = np.empty(6)
+    eff = np.empty(6)
     nb = decay.shape[0]
     for e in range(tets.shape[0]):
-        _local_displacement(e, x, rest, tets, Dm_inv, quats, F, R, loc, max_iter)
-        for j in range(12):
-            eff[j] = g_inf * loc[j]
+        _corotated_strain(e, x, tets, Dm_inv, quats, R, eps, max_iter)
+        for j in range(6):
+            eff[j] = g_inf * eps[j]
         for b in range(nb):
-            for j in range(12):
+            for j in range(6):
                 if update:
-                    hist[e, b, j] = decay[b] * hist[e, b, j] + gain[b] * (loc[j] - u_prev[e, j])
+                    hist[e, b, j] = decay[b] * hist[e, b, j] + gain[b] * (eps[j] - eps_prev[e, j])
                 eff[j] += (decay[b] if predict else 1.0) * hist[e, b, j]
         if update:
-            for j in range(12):
-                u_prev[e, j] = loc[j]
-        _scatter_force(e, tets, K, R, eff, fl, out)
+            for j in range(6):
+                eps_prev[e, j] = eps[j]
+        _scatter_stress(e, tets, Dm_inv, lame, R, eff, out)
 
 
 @njit(cache=_CACHE, fastmath=True)
@@ -191,3 +235,28 @@ def map_points(x, tets, tet_index, weights, out):
         for r in range(3):
             out[i, r] = (weights[i, 0] * x[tets[t, 0], r] + weights[i, 1] * x[tets[t, 1], r]
                          + weights[i, 2] * x[tets[t, 2], r] + weights[i, 3] * x[tets[t, 3], r])
+
+
+@njit(cache=_CACHE, fastmath=True)
+def add_support_forces(x, rest, k, hist, u_prev, decay, gain, g_inf, relax, update, predict, f, out):
+    """out = f - k (x - X) per node: the corpus's zero-length support springs added to the element forces ``f``.
+
+    With ``relax`` the springs relax with the Prony series (as the elements, the history per node and branch in
+    the world frame, hist (N, B, 3), u_prev (N, 3)): with ``update`` each branch takes the displacement increment
+    since the last level, h_i <- a_i h_i + b_i g_i (u - u_prev); the spring carries g_inf u + sum_i a_i h_i with
+    ``predict`` (the explicit part of the coming step), else g_inf u + sum_i h_i."""
+    nb = decay.shape[0]
+    for n in range(x.shape[0]):
+        for r in range(3):
+            u = x[n, r] - rest[n, r]
+            if relax:
+                eff = g_inf * u
+                for b in range(nb):
+                    if update:
+                        hist[n, b, r] = decay[b] * hist[n, b, r] + gain[b] * (u - u_prev[n, r])
+                    eff += (decay[b] if predict else 1.0) * hist[n, b, r]
+                if update:
+                    u_prev[n, r] = u
+            else:
+                eff = u
+            out[n, r] = f[n, r] - k[n] * eff

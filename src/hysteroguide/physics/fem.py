@@ -45,15 +45,22 @@ def element_matrices(nodes: np.ndarray, tets: np.ndarray, young_pa: np.ndarray |
     return kern.element_stiffness(nodes, tets, young, float(nu))
 
 
-def corotational_force(x: np.ndarray, rest: np.ndarray, tets: np.ndarray, K_e: np.ndarray, Dm_inv: np.ndarray,
+def element_lame(young_pa: np.ndarray | float, nu: float, volumes: np.ndarray) -> np.ndarray:
+    """(M, 2): V lambda and V mu per element, the material the force pass reads (K_e u = V B^T D B u)."""
+    volumes = np.ascontiguousarray(volumes, dtype=np.float64)
+    young = np.ascontiguousarray(np.broadcast_to(np.asarray(young_pa, dtype=np.float64), volumes.shape))
+    return kern.element_lame(young, float(nu), volumes)
+
+
+def corotational_force(x: np.ndarray, tets: np.ndarray, Dm_inv: np.ndarray, lame: np.ndarray,
                        quats: np.ndarray | None = None, max_iter: int = 60) -> np.ndarray:
-    """Co-rotational elastic nodal forces at positions x (N, 3)."""
+    """Co-rotational elastic nodal forces at positions x (N, 3): sum_e -R_e K_e (R_e^T x_e - X_e)."""
+    tets = np.ascontiguousarray(tets, dtype=np.int64)
     if quats is None:
         quats = np.zeros((len(tets), 4))
         quats[:, 0] = 1.0
-    out = np.zeros_like(rest, dtype=np.float64)
-    kern.corotational_forces(np.ascontiguousarray(x, dtype=np.float64), np.ascontiguousarray(rest, dtype=np.float64),
-                             np.ascontiguousarray(tets, dtype=np.int64), K_e, Dm_inv, quats, out, max_iter)
+    out = np.zeros((len(x), 3))
+    kern.corotational_forces(np.ascontiguousarray(x, dtype=np.float64), tets, Dm_inv, lame, quats, out, max_iter)
     return out
 
 
@@ -85,9 +92,10 @@ class CorotationalFEM:
         series = self.tissue.series
         # viscoelastic: the anatomy's moduli are E(1 s); the elements carry E0 (tissue.py)
         young = anatomy.young_modulus_pa * (series.instantaneous_over_anchor() if visco else 1.0)
-        self.K_e, self.Dm_inv, self.volumes = element_matrices(self.rest, self.tets, young, p.poisson_ratio)
+        K_e, self.Dm_inv, self.volumes = element_matrices(self.rest, self.tets, young, p.poisson_ratio)
         if np.any(self.volumes <= 0):
             raise ValueError("mechanical mesh has degenerate tetrahedra")
+        self.lame = element_lame(young, p.poisson_ratio, self.volumes)  # the force pass's material (K_e: K0 only)
         # lumped mass: a quarter of each element's mass to each node
         self.mass = np.zeros(n)
         np.add.at(self.mass, self.tets.ravel(), np.repeat(p.density_kg_m3 * self.volumes / 4, 4))
@@ -95,7 +103,7 @@ class CorotationalFEM:
         self._visco_supports = visco and self.tissue.relax_supports
         if self._visco_supports:  # calibrated as E(1 s) stiffnesses, like the moduli: instantaneous = E0 scale
             self.support = self.support * series.instantaneous_over_anchor()
-        self.K0 = assemble_stiffness(self.K_e, self.tets, n)
+        self.K0 = assemble_stiffness(K_e, self.tets, n)
         beta = self.tissue.rayleigh_stiffness_s if visco else p.rayleigh_stiffness_s
         self.beta = beta
         self.step_stiffness = series.step_stiffness(dt) if visco else 1.0  # c: the within-step response of K0
@@ -120,8 +128,8 @@ class CorotationalFEM:
         self.quats = np.zeros((len(self.tets), 4))
         self.quats[:, 0] = 1.0
         self._f = np.zeros_like(self.rest)
-        self.history = np.zeros((len(self.tets), len(self._decay), 12))  # per element and branch (unrotated)
-        self._u_prev = np.zeros((len(self.tets), 12))
+        self.history = np.zeros((len(self.tets), len(self._decay), 6))  # per element and branch: strain (unrotated)
+        self._eps_prev = np.zeros((len(self.tets), 6))
         self._support_history = np.zeros((len(self.rest), len(self._decay), 3))
         self._support_prev = np.zeros_like(self.rest)
         self._new_level = True  # the history takes the next time level's strain at the next force pass
@@ -138,25 +146,21 @@ class CorotationalFEM:
             update = stepping and self._new_level
             if update:
                 self._new_level = False
-            kern.viscoelastic_forces(x, self.rest, self.tets, self.K_e, self.Dm_inv, self.quats, self._f, iters,
-                                     self.history, self._u_prev, self._decay, self._gain,
+            kern.viscoelastic_forces(x, self.tets, self.Dm_inv, self.lame, self.quats, self._f, iters,
+                                     self.history, self._eps_prev, self._decay, self._gain,
                                      self.tissue.series.g_inf, update, stepping)
-            return self._f + self._support_force(x, update, stepping)
-        kern.corotational_forces(x, self.rest, self.tets, self.K_e, self.Dm_inv, self.quats, self._f, iters)
-        return self._f - self.support[:, None] * (x - self.rest)
+            return self._with_supports(x, update, stepping)
+        kern.corotational_forces(x, self.tets, self.Dm_inv, self.lame, self.quats, self._f, iters)
+        return self._with_supports(x, False, False)
 
-    def _support_force(self, x: np.ndarray, update: bool, predict: bool) -> np.ndarray:
-        """The support springs' force; relaxing (the same recursion as the elements) with ``relax_supports``."""
-        u = x - self.rest
-        if not self._visco_supports:
-            return -self.support[:, None] * u
-        if update:
-            self._support_history *= self._decay[None, :, None]
-            self._support_history += self._gain[None, :, None] * (u - self._support_prev)[:, None, :]
-            self._support_prev = u.copy()
-        w = self._decay if predict else np.ones_like(self._decay)
-        eff = self.tissue.series.g_inf * u + np.einsum("b,nbk->nk", w, self._support_history)
-        return -self.support[:, None] * eff
+    def _with_supports(self, x: np.ndarray, update: bool, predict: bool) -> np.ndarray:
+        """The element forces (``self._f``) plus the support springs' force, relaxing (the same recursion as the
+        elements) with ``relax_supports`` (numba; a new array)."""
+        out = np.empty_like(self._f)
+        kern.add_support_forces(x, self.rest, self.support, self._support_history, self._support_prev, self._decay,
+                                self._gain, self.tissue.series.g_inf if self.tissue.viscoelastic else 1.0,
+                                self._visco_supports, update, predict, self._f, out)
+        return out
 
     def material_level(self, x: np.ndarray, *, max_iter: int = 60) -> np.ndarray:
         """Virtual material test: the tissue is at ``x`` at the next time level (dt after the last one); the
@@ -164,10 +168,10 @@ class CorotationalFEM:
         self.x = np.ascontiguousarray(x, dtype=np.float64)
         if not self.tissue.viscoelastic:
             return self.elastic_forces(self.x, converge=True)
-        kern.viscoelastic_forces(self.x, self.rest, self.tets, self.K_e, self.Dm_inv, self.quats, self._f, max_iter,
-                                 self.history, self._u_prev, self._decay, self._gain, self.tissue.series.g_inf,
+        kern.viscoelastic_forces(self.x, self.tets, self.Dm_inv, self.lame, self.quats, self._f, max_iter,
+                                 self.history, self._eps_prev, self._decay, self._gain, self.tissue.series.g_inf,
                                  True, False)
-        return self._f + self._support_force(self.x, True, False)
+        return self._with_supports(self.x, True, False)
 
     # --- solves ----------------------------------------------------------------------------------------
     def solve(self, rhs: np.ndarray) -> np.ndarray:

@@ -77,8 +77,9 @@ class InsertionRecord:
     n_contacts: np.ndarray
     reached_cavity: bool
     finite: bool
-    wall_time_s: float
+    wall_time_s: float  # the whole loop: the script's commands and the recording included
     failure: dict | None = None  # the tissue-failure event, if the backend reported one (FEM)
+    step_time_s: float = float("nan")  # the sim's steps alone (the sum of their wall times)
 
     @property
     def steps(self) -> int:
@@ -86,7 +87,11 @@ class InsertionRecord:
 
     @property
     def steps_per_second(self) -> float:
-        return self.steps / self.wall_time_s if self.wall_time_s > 0 else float("nan")
+        """Physics steps per second of the sim's steps alone (the scripted path's own geometry, ~0.4 ms a step
+        in Python, is not physics; before issue 16 this rate was of the whole loop); of the whole loop for a
+        record without ``step_time_s``."""
+        t = self.step_time_s if np.isfinite(self.step_time_s) else self.wall_time_s
+        return self.steps / t if t > 0 else float("nan")
 
     def summary(self, anatomy: Anatomy, backend: str) -> dict[str, float | int | bool | str]:
         """The figures ``hysteroguide simulate`` reports (forces over every step of the record)."""
@@ -103,6 +108,7 @@ class InsertionRecord:
             "steps": self.steps,
             "simulated_time_s": float(self.time_s[-1]) if self.steps else 0.0,
             "wall_time_s": float(self.wall_time_s),
+            "step_time_s": float(self.step_time_s),
             "steps_per_second": float(self.steps_per_second),
             "finite": bool(self.finite),
             "failure": self.failure["kind"] if self.failure else None,
@@ -139,13 +145,17 @@ def run_insertion(
     rows: dict[str, list] = {k: [] for k in ("t", "ct", "ca", "tip", "ax", "f", "pen", "nc")}
     reached, finite, failure = False, True, None
     start = time.perf_counter()
+    stepping = 0.0
     for k in range(total):
         cmd = script.pose((k + 1) * sim.dt)
+        t0 = time.perf_counter()
         try:
             res = sim.step(cmd)
         except SimulationUnstable:
             finite = False
             break
+        finally:
+            stepping += time.perf_counter() - t0
         rows["t"].append(res.time_s)
         rows["ct"].append(cmd.tip_position)
         rows["ca"].append(cmd.axis)
@@ -180,4 +190,5 @@ def run_insertion(
         finite=finite,
         wall_time_s=wall,
         failure=failure,
+        step_time_s=stepping,
     )
