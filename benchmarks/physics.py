@@ -1,11 +1,13 @@
 """Physics benchmark: our FEM and the MuJoCo flex reference on the same meshes and the same scripted path.
 
     python benchmarks/physics.py [--json FILE] [--runs 3] [--sizes 2900,500] [--backends fem,fem-elastic,mujoco]
-                                 [--no-profile]
+                                 [--no-profile] [--accuracy]
 
 For each mesh size and backend: one warm-up (JIT compilation, caches), then ``--runs`` full scripted insertions;
 steps/s is the median over the runs (wall time of the physics steps only). A cProfile pass of one FEM run at
-the first size shows where the time goes. Single process, one thread per library.
+the first size shows where the time goes (the sim's steps alone: the scripted path's own geometry, ~0.4 ms a
+step in Python, is not physics and, since issue 16, not in steps/s either). ``--accuracy`` adds the peak force
+against a converged reference (PGS tolerance 1e-8, and dt/4). Single process, one thread per library.
 """
 
 from __future__ import annotations
@@ -29,11 +31,14 @@ from hysteroguide.anatomy import AnatomyParams, build_anatomy  # noqa: E402
 from hysteroguide.physics import run_insertion  # noqa: E402
 from hysteroguide.physics.fem_sim import FemTissueSim  # noqa: E402
 from hysteroguide.physics.tissue import TissueModel  # noqa: E402
+from hysteroguide.physics.types import PHYSICS_DT_S  # noqa: E402
 
 PHASES = {
     "corotational_forces": "elastic forces (numba)",
     "viscoelastic_forces": "elastic forces (numba)",
-    "solve' of 'SuperLU": "sparse back-substitutions (2 per step)",
+    "solve' of 'SuperLU": "sparse back-substitution (1 per step)",
+    "compliance_response": "contact response from the A^-1 rows (numba)",
+    "add_support_forces": "elastic forces (numba)",
     "assemble_contact": "contact rows + Delassus operator (numba)",
     "pgs_friction": "frictional contact solve, PGS (numba)",
     "map_points": "collision mapping + feature detection (numba)",
@@ -103,7 +108,7 @@ def profile_fem(anatomy) -> list[tuple[str, float]]:
     rec = run_insertion(sim)
     prof.disable()
     stats = pstats.Stats(prof)
-    total = rec.wall_time_s
+    total = rec.step_time_s  # the sim's steps alone, as steps/s (the scripted path's geometry is not physics)
     phases: dict[str, float] = {}
     for (_, _, name), (_, _, tottime, _, _) in stats.stats.items():  # type: ignore[attr-defined]
         label = next((lab for key, lab in PHASES.items() if key in name), None)
@@ -113,6 +118,26 @@ def profile_fem(anatomy) -> list[tuple[str, float]]:
     return sorted(((k, v / rec.steps * 1e3) for k, v in phases.items()), key=lambda kv: -kv[1])
 
 
+def accuracy(anatomy) -> list[dict]:
+    """Peak force of the scripted passage with the default solver settings and with a converged reference
+    (PGS tolerance 1e-4 -> 1e-8 with up to 1000 sweeps, and the same at dt/4), issue 16's accuracy check."""
+    out = []
+    for label, dt_div, tol, sweeps in (("default", 1, None, None), ("tight PGS", 1, 1e-8, 1000),
+                                       ("tight PGS, dt/4", 4, 1e-8, 1000)):
+        sim = FemTissueSim(anatomy, dt=PHYSICS_DT_S / dt_div)
+        if tol is not None:
+            sim.contact.pgs_tolerance, sim.contact.pgs_max_sweeps = tol, sweeps
+        rec = run_insertion(sim)
+        peak = float(np.linalg.norm(rec.force_n, axis=1).max())
+        out.append({"setting": label, "dt_s": sim.dt, "pgs_tolerance": sim.contact.pgs_tolerance,
+                    "pgs_max_sweeps": sim.contact.pgs_max_sweeps, "peak_force_N": peak,
+                    "max_penetration_mm": float(rec.max_penetration_m.max() * 1e3),
+                    "reached_cavity": bool(rec.reached_cavity), "steps": rec.steps})
+    for row in out:
+        row["vs_default_percent"] = 100 * (row["peak_force_N"] / out[0]["peak_force_N"] - 1)
+    return out
+
+
 def main() -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--json", type=Path, help="write the rows here")
@@ -120,6 +145,8 @@ def main() -> int:
     ap.add_argument("--sizes", default="2900,500", help="target tetrahedra, comma-separated")
     ap.add_argument("--backends", default=None, help="comma-separated subset of fem, fem-elastic, mujoco (default all)")
     ap.add_argument("--no-profile", action="store_true")
+    ap.add_argument("--accuracy", action="store_true", help="also the peak force against a converged reference "
+                    "(tight PGS, dt/4) at the first size")
     args = ap.parse_args()
     if args.runs < 1:
         print("error: --runs must be >= 1", file=sys.stderr)
@@ -173,6 +200,15 @@ def main() -> int:
         print(f"\nwhere the FEM step goes at {anatomy.n_tetrahedra} tetrahedra (cProfile, ms per step):")
         for label, ms in profile_fem(anatomy):
             print(f"  {ms:6.3f}  {label}")
+    if args.accuracy:
+        anatomy = build_anatomy(AnatomyParams(target_tetrahedra=sizes[0]))
+        print(f"\npeak force against a converged reference at {anatomy.n_tetrahedra} tetrahedra (fem):")
+        acc = accuracy(anatomy)
+        for a in acc:
+            print(f"  {a['setting']:16} dt {a['dt_s'] * 1e3:6.3f} ms  PGS tol {a['pgs_tolerance']:.0e} "
+                  f"({a['pgs_max_sweeps']} sweeps)  peak {a['peak_force_N']:.4f} N ({a['vs_default_percent']:+.2f} %)"
+                  f"  max pen {a['max_penetration_mm']:.3f} mm  cavity {a['reached_cavity']}")
+        next(r for r in rows if r["backend"] == "fem" and r["n_tetrahedra"] == anatomy.n_tetrahedra)["accuracy"] = acc
     if args.json:
         from hysteroguide._io import write_json
 

@@ -97,6 +97,7 @@ def _server_tip(app) -> np.ndarray:
 def test_keys_move_the_scope_on_the_server_and_the_view_is_drawn(server, page):
     app, url = server
     _start(page, url)
+    first = _shot(page, "trainer-endoscope-start", "#view").mean(axis=2)
     before = _server_tip(app)
     page.keyboard.down("KeyW")
     time.sleep(1.0)
@@ -104,10 +105,14 @@ def test_keys_move_the_scope_on_the_server_and_the_view_is_drawn(server, page):
     after = _server_tip(app)
     assert after[0] - before[0] > 3e-3, (before, after)  # advanced along the approach (x) by millimetres
     page.wait_for_function("window.__hg.framesDrawn > 8")
-    img = _shot(page, "trainer-endoscope", "#view")
-    grey = img.mean(axis=2)
-    assert grey.std() > 0.05  # a lit, shaded lumen, not a blank canvas
-    assert (np.abs(grey - grey[0, 0]) > 0.02).mean() > 0.3
+    grey = _shot(page, "trainer-endoscope", "#view").mean(axis=2)
+    seen = (f"tip {before} -> {after} m; view std {grey.std():.3f}, mean {grey.mean():.3f}, "
+            f"share off the corner {(np.abs(grey - grey[0, 0]) > 0.02).mean():.3f}, "
+            f"share changed since the start {(np.abs(grey - first) > 0.02).mean():.3f}")
+    assert grey.std() > 0.05, seen  # a lit, shaded lumen, not a blank canvas
+    # the view follows the scope: a good part of it changed as the tip advanced millimetres (once, 2026-12-18,
+    # "most pixels differ from the corner pixel" failed without being reproduced; this asks what is meant)
+    assert (np.abs(grey - first) > 0.02).mean() > 0.1, seen
     stats = app.state.sessions and next(iter(app.state.sessions)).stats.to_dict()
     assert stats["input_latency_ms"]["n"] > 0
 

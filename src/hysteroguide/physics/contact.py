@@ -109,6 +109,7 @@ class ScopeContact:
         self.fem = fem
         self.scope = scope
         self.mu = float(friction)
+        self.pgs_max_sweeps, self.pgs_tolerance = PGS_MAX_SWEEPS, PGS_TOLERANCE  # a converged reference tightens them
         self.friction_speed_exponent = float(friction_speed_exponent)
         self.surface = surface or build_collision_surface(fem.anatomy, scope.radius_m)
         s = self.surface
@@ -237,7 +238,7 @@ class ScopeContact:
         frames, levers, W, b = ck.assemble_contact(
             nodes, w, pt, ct, cg, centre, axis, self.scope.radius_m, self._local, self.compliance, v_nodes,
             v_scope, w_scope, 1.0 / mass_eff, 1.0 / inertia_eff, self.fem.dt, self._slot)
-        sweeps = ck.pgs_friction(W, b, mu, lam, PGS_MAX_SWEEPS, PGS_TOLERANCE)
+        sweeps = ck.pgs_friction(W, b, mu, lam, self.pgs_max_sweeps, self.pgs_tolerance)
         return ContactSolution(cand, nodes, w, ct, frames, levers, lam.reshape(len(cand), 3), sweeps)
 
     def nodal_forces(self, sol: ContactSolution) -> np.ndarray:
