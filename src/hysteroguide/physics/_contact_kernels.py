@@ -431,10 +431,21 @@ def tissue_depths(x, tets, faces, samples, out):
     inside = np.zeros(ns, dtype=np.bool_)
     lo = np.empty(3)
     hi = np.empty(3)
+    s_lo = np.empty(3)  # the samples' bounding box: an element off it on one axis is skipped on that axis alone
+    s_hi = np.empty(3)
+    for r in range(3):
+        s_lo[r] = samples[:, r].min()
+        s_hi[r] = samples[:, r].max()
     for e in range(tets.shape[0]):
+        off = False
         for r in range(3):
             lo[r] = min(min(x[tets[e, 0], r], x[tets[e, 1], r]), min(x[tets[e, 2], r], x[tets[e, 3], r]))
             hi[r] = max(max(x[tets[e, 0], r], x[tets[e, 1], r]), max(x[tets[e, 2], r], x[tets[e, 3], r]))
+            if hi[r] < s_lo[r] or lo[r] > s_hi[r]:
+                off = True
+                break
+        if off:
+            continue
         for i in range(ns):
             if inside[i]:
                 continue
