@@ -136,11 +136,12 @@ def test_the_cache_keys_ignore_the_camera(monkeypatch):
 
     before = EnvConfig().to_dict()
     assert set(before) - set(EnvConfig().key_dict()) == set(CAMERA_FIELDS)
-    # the fields before issue 15, exactly: a new field must be a camera field or change the keys on purpose
+    # the fields before issue 15, exactly: a new field must be a camera field or change the keys on purpose (issue
+    # 13's workspace did: it changes the physics of an attempt that reaches it)
     assert list(EnvConfig().key_dict()) == ["frame_skip", "max_episode_time_s", "max_translation_mm_s",
                                             "max_rotation_deg_s", "unsafe_force_n", "checkpoint_window_mm",
                                             "checkpoint_tolerance_mm", "reset_noise_mm", "reset_noise_deg",
-                                            "tissue", "tissue_set"]
+                                            "workspace", "tissue", "tissue_set"]
     params = AnatomyParams()
     demos, policy = generate.default_demos_root(params), default_policy_path(params)
     camera = {"camera_resolution_px": 64, "camera_observation_px": 96, "camera_fov_deg": 60.0,

@@ -17,9 +17,11 @@ from ..physics import PHYSICS_DT_S, ScopePose, ScriptedInsertion, SimulationUnst
 from ..trajectory import FAILURE_OUTCOMES, Trajectory, TrajectoryBuilder
 from .config import AnatomyRandomization, EnvConfig, RewardWeights
 from .observations import OBSERVATION_MODES, EndoscopeView, user_observation, user_observation_space
+from .workspace import Workspace, clip_command
 
 CM = 1e-2
-OBS_POSITION_LIMIT_CM = 30.0
+OBS_POSITION_LIMIT_CM = 30.0  # every workspace lies within 16 cm of the external os (envs/workspace.py), so with it
+# on, the tip position and the target vector never reach this clip
 OBS_FORCE_LIMIT_N = 100.0
 _SIM_CACHE_SIZE = 4
 
@@ -58,8 +60,22 @@ class CervicalPassageEnv(gym.Env):
     30 mm/s and 15°/s at full scale are hand speeds (mm/s to a few cm/s, SPEC §3). The roll of the axisymmetric
     scope is not controlled.
 
+    ## Workspace
+    The commanded pose stays in the workspace of the hand (or the paper's omega.7 haptic device) that holds the
+    scope at the vaginal approach (``EnvConfig.workspace``, on by default; :mod:`hysteroguide.envs.workspace`):
+    the tip in a box from 20 mm outside the introitus (62.7 mm before the external os) to 20 mm past the uterus
+    (fundus and wall: a perforation stays possible), around the canal and the vagina, each side capped at the
+    omega.7's ∅160 × 110 mm (a long uterus shortens the vaginal end); pitch within ±1.5 rad and yaw within ±70°
+    of the approach axis. Each step the increment is added and the result clipped, so the command cannot wind up
+    outside; a command inside is unchanged. ``info["workspace_clipped"]`` says whether this step's command was
+    clipped; the Trajectory's ``metadata["workspace"]`` holds the box and the ranges (``None`` when off) and
+    ``metadata["workspace_clipped_steps"]`` the number of steps clipped. ``env.unwrapped.workspace`` is the
+    current anatomy's. With ``workspace=False`` only pitch is clipped (±1.5 rad), as before issue 13.
+
     ## Observation space
-    ``observation_mode="paper"`` (the default): ``Box((12,), float32)``, the paper's state, clipped to the bounds:
+    ``observation_mode="paper"`` (the default): ``Box((12,), float32)``, the paper's state, clipped to the bounds
+    (±30 cm for positions and the target vector, ±π rad, ±100 N; with the workspace on, the positions and the
+    target vector stay within 16 cm plus the coupling's lag and never reach their clip):
 
     | index | observation | unit / frame |
     |---|---|---|
@@ -84,11 +100,13 @@ class CervicalPassageEnv(gym.Env):
       only together with success (tip in the cavity, past it);
     - ``reward_force`` = -force × mean |F| over the step's physics steps (N);
     - ``reward_time`` = -time × dt_control (s), i.e. -0.1/30 per step by default;
-    - ``reward_distance`` = -distance × |next checkpoint - tip| (cm), 0 once all are reached.
+    - ``reward_distance`` = -distance × |next checkpoint - tip| (cm), 0 once all are reached. With the workspace
+      on it is bounded by the box's diagonal (20.9 cm on the default anatomy: at least -8.4 per step; at most 25 cm
+      for any box) plus the coupling's lag; it is not clipped further (a cap would flatten the pull back).
 
     ``info`` holds these four signed terms (their sum is exactly the reward), ``checkpoint_index`` (checkpoints
     reached so far), ``force_N`` (vector at the last physics step), ``outcome``, ``time_s``, ``tip_position_m``,
-    ``failure`` (``None``, or the tissue-failure event as a dict).
+    ``failure`` (``None``, or the tissue-failure event as a dict), ``workspace_clipped`` (bool).
 
     ## Starting state
     The tip 6 mm outside the external os on the approach axis (+x), the axis along +x, plus Gaussian noise from
@@ -126,7 +144,8 @@ class CervicalPassageEnv(gym.Env):
       (issue 18: before, the scope could pass through walls); the viscoelastic tissue and mu = 0.08 made the
       defaults in place (issue 12; ``EnvConfig(tissue="elastic")`` and ``AnatomyParams(friction_coefficient=0.05)``
       give the dynamics before it); ``render_mode="endoscope"`` and ``observation_mode="user"`` added (issue 15;
-      the paper observation unchanged).
+      the paper observation unchanged); the workspace added in place, on by default (issue 13; an attempt that
+      stays inside it is unchanged, ``EnvConfig(workspace=False)`` gives the behaviour before it).
     """
 
     metadata = {"render_modes": ["rgb_array", "endoscope"], "render_fps": 30}
@@ -173,6 +192,7 @@ class CervicalPassageEnv(gym.Env):
         self.sim = self._sim_for(self.base_anatomy, self.tissue_set)
         self.anatomy: Anatomy = self.sim.anatomy
         self._seed: int | None = None
+        self.workspace: Workspace | None = self._workspace_for(self.anatomy)
         self._builder: TrajectoryBuilder | None = None
         self._trajectory: Trajectory | None = None
         self._reset_state()
@@ -198,8 +218,13 @@ class CervicalPassageEnv(gym.Env):
             self._sims.popitem(last=False)
         return sim
 
+    def _workspace_for(self, anatomy: Anatomy) -> Workspace | None:
+        return Workspace.for_geometry(anatomy.geometry) if self.config.workspace else None
+
     def _reset_state(self) -> None:
         self._checkpoint_index = 0
+        self._workspace_clipped_steps = 0
+        self._workspace_clipped = False
         self._last_force = np.zeros(3)
         self._outcome = "running"
         self._failure: dict[str, Any] | None = None
@@ -218,12 +243,15 @@ class CervicalPassageEnv(gym.Env):
             self.tissue_set = str(self.np_random.choice(sorted(PRONY_SETS)))
         self.sim = self._sim_for(params, self.tissue_set)
         self.anatomy = self.sim.anatomy
+        self.workspace = self._workspace_for(self.anatomy)
         start = ScriptedInsertion(self.anatomy).initial_pose()
         noise = self.np_random.normal(size=5)
         pitch, yaw = angles_from_axis(start.axis)
         pitch += math.radians(self.config.reset_noise_deg) * noise[3]
         yaw += math.radians(self.config.reset_noise_deg) * noise[4]
         tip = start.tip_position + self.config.reset_noise_mm * 1e-3 * noise[:3]
+        if self.workspace is not None:  # the start lies ~14 mm inside; clipped all the same, so it is always inside
+            tip, pitch, yaw, _ = clip_command(self.workspace, tip, pitch, yaw)
         self._cmd_tip = tip
         self._cmd_pitch, self._cmd_yaw = pitch, yaw
         self.sim.reset(ScopePose.make(tip, axis_from_angles(pitch, yaw)))
@@ -252,6 +280,12 @@ class CervicalPassageEnv(gym.Env):
         self._cmd_tip = prev_tip + a[:3] * self._step_translation_m
         self._cmd_pitch = float(np.clip(prev_pitch + a[3] * self._step_rotation_rad, -1.5, 1.5))
         self._cmd_yaw = prev_yaw + a[4] * self._step_rotation_rad
+        if self.workspace is not None:  # clip the integrated command, so it cannot wind up outside
+            self._cmd_tip, self._cmd_pitch, self._cmd_yaw, self._workspace_clipped = clip_command(
+                self.workspace, self._cmd_tip, self._cmd_pitch, self._cmd_yaw)
+            if self._workspace_clipped:
+                self._workspace_clipped_steps += 1
+                builder.metadata["workspace_clipped_steps"] = self._workspace_clipped_steps
         n = self.config.frame_skip
         forces = []
         outcome = "running"
@@ -353,6 +387,7 @@ class CervicalPassageEnv(gym.Env):
             "tip_position_m": self.sim.scope_pose().tip_position,
             "failure": self._failure,
             "unstable_reason": self._unstable_reason,  # why the physics blew up (outcome "unstable"), else None
+            "workspace_clipped": self._workspace_clipped,  # this step's command was clipped to the workspace
         }
 
     def _metadata(self) -> dict[str, Any]:
@@ -365,6 +400,8 @@ class CervicalPassageEnv(gym.Env):
             "seed": self._seed,
             "hysteroguide_version": __version__,
             "physics_dt_s": PHYSICS_DT_S,
+            "workspace": self.workspace.to_dict() if self.workspace is not None else None,  # of this episode's anatomy
+            "workspace_clipped_steps": 0,  # control steps whose command was clipped to it (updated as they happen)
         }
 
     @property

@@ -90,6 +90,9 @@ class EnvConfig:
     checkpoint_tolerance_mm: float = 0.5  # a checkpoint counts once the tip is this close to passing it
     reset_noise_mm: float = 0.5  # start-pose noise: tip offset SD per axis
     reset_noise_deg: float = 1.0  # start-pose noise: axis tilt SD
+    workspace: bool = True  # clip the commanded pose to the hand's / haptic device's workspace (issue 13,
+    # envs/workspace.py: a box from the introitus to past the fundus, capped at the omega.7's ∅160 x 110 mm, yaw
+    # within ±70°); False: only pitch is clipped (±1.5 rad), the behaviour before it
     tissue: str = "viscoelastic"  # FEM tissue model: "viscoelastic" (Prony series, physics/tissue.py) or
     # "elastic" (linear elastic with Rayleigh damping, the model before issue 12, kept for comparison)
     tissue_set: str = "central"  # Prony set of the viscoelastic tissue: low / central / high, or "random": one of
@@ -113,6 +116,8 @@ class EnvConfig:
         if self.tissue_set not in (*PRONY_SETS, "random"):
             raise ValueError(f"EnvConfig.tissue_set={self.tissue_set!r} must be one of {', '.join(PRONY_SETS)} "
                              "or random")
+        if not isinstance(self.workspace, bool):
+            raise ValueError(f"EnvConfig.workspace={self.workspace!r} must be true or false")
         if self.camera_image not in CAMERA_IMAGES:
             raise ValueError(f"EnvConfig.camera_image={self.camera_image!r} must be one of {', '.join(CAMERA_IMAGES)}")
         for name, (lo, hi) in (("camera_resolution_px", RESOLUTION_RANGE_PX),
@@ -125,7 +130,7 @@ class EnvConfig:
         except ValueError as exc:
             raise ValueError(f"EnvConfig: {exc} (camera_fov_deg / camera_optics_deg)") from None
         for f in fields(self):
-            if f.name in ("tissue", "tissue_set", "camera_image"):
+            if f.name in ("tissue", "tissue_set", "camera_image", "workspace"):
                 continue
             v = getattr(self, f.name)
             if not math.isfinite(v) or v < 0:
