@@ -1,4 +1,12 @@
-"""Transition storage: a ring buffer of torch tensors for online data and the same type filled once from demos."""
+"""Transition storage: ring buffers of torch tensors for online data, and the same types filled once from demos.
+
+:class:`TransitionBuffer` holds vector observations (the paper state) in float32. :class:`ImageTransitionBuffer`
+holds user observations (:class:`~.encoders.PixelObs`): the images in their own dtype (uint8 for RGB), each frame
+once -- a transition's observation is the previous transition's next observation within an episode, so a frame
+ring beside the transition ring stores about one image per transition instead of two (64 px RGB: 12.3 MB per
+1000 transitions, against 98 MB as two float32 copies). Batches are gathered from it as uint8; the conversion to
+float and the augmentation happen per batch, in the update (:meth:`~hysteroguide.agents.SAC.update`).
+"""
 
 from __future__ import annotations
 
@@ -8,15 +16,17 @@ from typing import Any
 import numpy as np
 import torch
 
+from .encoders import PixelObs, proprio_of
+
 
 @dataclass(frozen=True)
 class Batch:
     """A batch of transitions; ``done`` is 1.0 for terminations only (a time-limit truncation bootstraps)."""
 
-    obs: torch.Tensor
+    obs: torch.Tensor | PixelObs
     act: torch.Tensor
     rew: torch.Tensor
-    next_obs: torch.Tensor
+    next_obs: torch.Tensor | PixelObs
     done: torch.Tensor
 
     def __len__(self) -> int:
@@ -24,7 +34,8 @@ class Batch:
 
     @staticmethod
     def cat(a: Batch, b: Batch) -> Batch:
-        return Batch(*(torch.cat([x, y]) for x, y in zip(a.fields(), b.fields(), strict=True)))
+        return Batch(*(PixelObs.cat(x, y) if isinstance(x, PixelObs) else torch.cat([x, y])
+                       for x, y in zip(a.fields(), b.fields(), strict=True)))
 
     def fields(self) -> tuple[torch.Tensor, ...]:
         return self.obs, self.act, self.rew, self.next_obs, self.done
@@ -98,3 +109,133 @@ class TransitionBuffer:
         for name in ("obs", "act", "rew", "next_obs", "done"):
             getattr(self, name)[:n] = state[name]
         self.size, self.ptr = n, int(state["ptr"])
+
+
+class ImageTransitionBuffer:
+    """Fixed-capacity FIFO of user-observation transitions; each image stored once, in its own dtype.
+
+    Two rings: ``capacity`` transitions (frame indices of s and s', the proprio numbers of both, action, reward,
+    terminated) and ``frame_capacity`` frames (default 1.25 x capacity: one frame per transition plus the first
+    frame of each episode, for episodes of 4 or more steps). Frames are allocated as they are first needed
+    (doubling), so a large capacity costs memory only when filled. When a frame is overwritten, the oldest
+    transitions that still refer to it are dropped first, so every live transition's frames are its own.
+    """
+
+    def __init__(self, capacity: int, image_shape: tuple[int, ...], image_dtype: torch.dtype, proprio_dim: int,
+                 act_dim: int, frame_capacity: int | None = None) -> None:
+        self.capacity = int(capacity)
+        self.frame_capacity = max(2, int(frame_capacity or self.capacity + max(1, self.capacity // 4)))
+        self.image_shape, self.image_dtype = tuple(image_shape), image_dtype
+        self.frames = torch.zeros((min(self.frame_capacity, 1024), *self.image_shape), dtype=image_dtype)
+        self.frame_ptr = 0  # next frame slot
+        self.frames_written = 0
+        self.obs_frame = torch.zeros(self.capacity, dtype=torch.int64)
+        self.next_frame = torch.zeros(self.capacity, dtype=torch.int64)
+        self.proprio = torch.zeros(self.capacity, proprio_dim)
+        self.next_proprio = torch.zeros(self.capacity, proprio_dim)
+        self.act = torch.zeros(self.capacity, act_dim)
+        self.rew = torch.zeros(self.capacity)
+        self.done = torch.zeros(self.capacity)
+        self.size = 0
+        self.ptr = 0  # next transition slot
+        self._last_next: tuple[int, torch.Tensor] | None = None  # frame and proprio of the newest s'
+
+    def __len__(self) -> int:
+        return self.size
+
+    @classmethod
+    def from_frames(cls, frames: np.ndarray, proprio: np.ndarray, obs_frame: np.ndarray, next_frame: np.ndarray,
+                    act: np.ndarray, rew: np.ndarray, terminated: np.ndarray) -> ImageTransitionBuffer:
+        """A buffer holding exactly these transitions (frames and the indices into them, as an image demo set
+        stores them: :class:`~hysteroguide.datasets.ImageDemos`)."""
+        n, m = len(rew), len(frames)
+        buf = cls(max(n, 1), frames.shape[1:], torch.from_numpy(np.asarray(frames[:0])).dtype, proprio.shape[1],
+                  act.shape[1], frame_capacity=max(m, 2))
+        buf.frames = torch.from_numpy(np.ascontiguousarray(frames))
+        buf.frames_written = buf.frame_ptr = m
+        buf.obs_frame[:n] = torch.as_tensor(obs_frame, dtype=torch.int64)
+        buf.next_frame[:n] = torch.as_tensor(next_frame, dtype=torch.int64)
+        buf.proprio[:n] = torch.as_tensor(np.asarray(proprio, dtype=np.float32)[obs_frame])
+        buf.next_proprio[:n] = torch.as_tensor(np.asarray(proprio, dtype=np.float32)[next_frame])
+        buf.act[:n] = torch.as_tensor(np.asarray(act, dtype=np.float32))
+        buf.rew[:n] = torch.as_tensor(np.asarray(rew, dtype=np.float32))
+        buf.done[:n] = torch.as_tensor(np.asarray(terminated, dtype=np.float32))
+        buf.size, buf.ptr = n, n % buf.capacity
+        return buf
+
+    @property
+    def oldest(self) -> int:
+        return (self.ptr - self.size) % self.capacity
+
+    def add(self, obs: dict[str, np.ndarray], act: np.ndarray, rew: float, next_obs: dict[str, np.ndarray],
+            terminated: bool) -> None:
+        image = torch.as_tensor(np.ascontiguousarray(obs["image"]))
+        proprio = torch.as_tensor(proprio_of(obs))
+        last = self._last_next
+        if last is not None and torch.equal(self.frames[last[0]], image) and torch.equal(last[1], proprio):
+            obs_f = last[0]  # the same episode goes on: s is the previous s'
+        else:
+            obs_f = self._write_frame(image)
+        next_proprio = torch.as_tensor(proprio_of(next_obs))
+        next_f = self._write_frame(torch.as_tensor(np.ascontiguousarray(next_obs["image"])))
+        self._last_next = (next_f, next_proprio)
+        i = self.ptr
+        self.obs_frame[i], self.next_frame[i] = obs_f, next_f
+        self.proprio[i], self.next_proprio[i] = proprio, next_proprio
+        self.act[i] = torch.as_tensor(act, dtype=torch.float32)
+        self.rew[i] = float(rew)
+        self.done[i] = float(terminated)
+        self.ptr = (i + 1) % self.capacity
+        self.size = min(self.size + 1, self.capacity)
+
+    def _write_frame(self, image: torch.Tensor) -> int:
+        slot = self.frame_ptr
+        if self.frames_written >= self.frame_capacity:  # the ring has wrapped: free the slot's old frame
+            while self.size and slot in (int(self.obs_frame[self.oldest]), int(self.next_frame[self.oldest])):
+                self.size -= 1
+        elif slot >= len(self.frames):  # grow (only before the first wrap, so the order of slots is kept)
+            grown = torch.zeros((min(max(2 * len(self.frames), 1024), self.frame_capacity), *self.image_shape),
+                                dtype=self.image_dtype)
+            grown[:len(self.frames)] = self.frames
+            self.frames = grown
+        self.frames[slot] = image
+        self.frame_ptr = (slot + 1) % self.frame_capacity
+        self.frames_written += 1
+        return slot
+
+    def sample(self, n: int, generator: torch.Generator) -> Batch:
+        if self.size == 0:
+            raise RuntimeError("cannot sample from an empty buffer")
+        idx = (self.oldest + torch.randint(self.size, (n,), generator=generator)) % self.capacity
+        return Batch(PixelObs(self.frames[self.obs_frame[idx]], self.proprio[idx]), self.act[idx], self.rew[idx],
+                     PixelObs(self.frames[self.next_frame[idx]], self.next_proprio[idx]), self.done[idx])
+
+    def observations(self) -> PixelObs:
+        """Every live transition's observation, oldest first."""
+        idx = (self.oldest + torch.arange(self.size)) % self.capacity
+        return PixelObs(self.frames[self.obs_frame[idx]], self.proprio[idx])
+
+    _ARRAYS = ("obs_frame", "next_frame", "proprio", "next_proprio", "act", "rew", "done")
+
+    def state_dict(self) -> dict[str, Any]:
+        filled = min(self.frames_written, self.frame_capacity)
+        state = {"capacity": self.capacity, "frame_capacity": self.frame_capacity, "size": self.size,
+                 "ptr": self.ptr, "frame_ptr": self.frame_ptr, "frames_written": self.frames_written,
+                 "frames": self.frames[:filled].clone(),
+                 "last_next": None if self._last_next is None else [self._last_next[0], self._last_next[1].clone()]}
+        state.update({name: getattr(self, name).clone() for name in self._ARRAYS})
+        return state
+
+    def load_state_dict(self, state: dict[str, Any]) -> None:
+        if (int(state["capacity"]), int(state["frame_capacity"])) != (self.capacity, self.frame_capacity) or \
+                tuple(state["frames"].shape[1:]) != self.image_shape:
+            raise ValueError(f"image buffer of capacity {state['capacity']} and image shape "
+                             f"{tuple(state['frames'].shape[1:])} does not fit this one ({self.capacity}, "
+                             f"{self.image_shape})")
+        self.frames = state["frames"].clone()
+        for name in self._ARRAYS:
+            getattr(self, name)[:] = state[name]
+        self.size, self.ptr = int(state["size"]), int(state["ptr"])
+        self.frame_ptr, self.frames_written = int(state["frame_ptr"]), int(state["frames_written"])
+        last = state.get("last_next")
+        self._last_next = None if last is None else (int(last[0]), last[1].clone())

@@ -1,6 +1,6 @@
 """Frozen configuration of the agent (:class:`SACConfig`) and of its learning process (:class:`ScheduleConfig`).
 
-Two presets (``PRESETS``):
+Three presets (``PRESETS``):
 
 - ``paper`` -- the seed paper's learner: SAC as in Haarnoja et al. 2018 (soft V with a Polyak target, one soft Q,
   fixed temperature), 1000 updates on the expert data alone, then one update after every 5 environment steps
@@ -10,6 +10,8 @@ Two presets (``PRESETS``):
   2023) and an update-to-data ratio of 4; it evaluates every 10 episodes, keeps the best-evaluated policy and
   stops once 3 evaluations in a row succeeded on every start (past ~70 episodes its Q values kept growing and the
   policy began to stall before the cavity).
+- ``fast-user`` -- ``fast`` on the user observation (issue 15): the endoscope image, the pose and the force, no
+  checkpoint; a CNN encoder trained by the critic, DrQ's random shifts (see :class:`SACConfig`).
 
 Both are TOML round-trippable (:func:`config_to_toml`, :func:`config_from_toml`); every run writes its resolved
 config beside its results.
@@ -30,6 +32,7 @@ class ConfigError(ValueError):
 
 
 VARIANTS = ("paper", "modern")
+OBSERVATIONS = ("paper", "user")
 
 
 @dataclass(frozen=True)
@@ -41,6 +44,12 @@ class SACConfig:
     ``n_critics`` Q networks with Polyak targets, the target the minimum over ``critic_subset`` of them drawn at
     random (2 of 2 = clipped double Q; 2 of 10 = a REDQ/RLPD ensemble), temperature learned towards
     ``target_entropy`` (default -action_dim).
+
+    ``observation="user"`` (issue 15): the agent sees the user observation (the endoscope image of
+    ``image_px`` pixels, the pose, the force; no checkpoint), through a small CNN encoder
+    (:class:`~.encoders.PixelEncoder`, ``encoder_features`` image features) trained by the critic, with DrQ's
+    random shift of +-``image_shift_px`` pixels on every sampled batch (Kostrikov et al. 2020: 4). Modern
+    variant only.
     """
 
     variant: str = "modern"
@@ -57,9 +66,20 @@ class SACConfig:
     target_entropy: float | None = None  # None: -action_dim
     log_std_min: float = -20.0
     log_std_max: float = 2.0
+    observation: str = "paper"  # "paper": the 12-number state, MLPs; "user": image + pose + force, CNN encoder
+    image_px: int = 64  # the user observation's image (EnvConfig.camera_observation_px), 64-128
+    encoder_features: int = 50  # the encoder's image features (SAC-AE, DrQ: 50)
+    image_shift_px: int = 0  # DrQ's random shift, +- pixels with replicate padding (0: no augmentation)
 
     def __post_init__(self) -> None:
         _check_choice(self, "variant", VARIANTS)
+        _check_choice(self, "observation", OBSERVATIONS)
+        _check_int(self, "image_px", 64, 128)
+        _check_int(self, "encoder_features", 1, 1024)
+        _check_int(self, "image_shift_px", 0, 16)
+        if self.observation == "user" and self.variant != "modern":
+            raise ConfigError("SACConfig.observation='user' needs variant='modern' (the image encoder is trained "
+                              "by the twin-Q critic)")
         if not self.hidden_sizes or any(not _is_int(h) or h < 1 for h in self.hidden_sizes):
             raise ConfigError(f"SACConfig.hidden_sizes={self.hidden_sizes!r} must be positive integers")
         object.__setattr__(self, "hidden_sizes", tuple(int(h) for h in self.hidden_sizes))
@@ -256,6 +276,16 @@ PRESETS: dict[str, TrainConfig] = {
                        eval_every=10, eval_episodes=5, stop_after_perfect_evals=3),
         "fast"),
 }
+# fast-user (issue 15): the fast preset's SAC and schedule (1000 demo updates, 50/50 demo/online batches, the
+# evaluation and stopping rule) on the user observation (64 px RGB + pose + force) with the CNN encoder and DrQ's
+# +-4 px shifts; two changes for one CPU core: batches of 128 and one update per env step (an update through the
+# encoder takes ~0.2 s at 128, ~0.4 s at 256 on this machine, so fast's UTD 4 at 256 would be ~1.6 s per env
+# step), and a smaller replay buffer, since each transition holds an image (12.3 MB per 1000 transitions; 100
+# episodes of at most 600 steps fit)
+PRESETS["fast-user"] = TrainConfig(
+    dataclasses.replace(PRESETS["fast"].sac, observation="user", image_px=64, encoder_features=50, image_shift_px=4,
+                        batch_size=128),
+    dataclasses.replace(PRESETS["fast"].schedule, updates_per_round=1, buffer_size=100_000), "fast-user")
 
 
 def preset(name: str) -> TrainConfig:

@@ -7,7 +7,11 @@ Format versions: 1 holds the actor only; 2 (written since issue 10) may add a ``
 members (and V for the paper's variant), the temperature, the discount and the agent's own training states --
 which the instructor's critic opinion reads (:class:`PolicyCritic`). Both versions load; a version-1 file, or a
 version-2 file saved without a critic, loads with ``critic=None``, and :func:`load_critic` then takes the critic
-of the run's ``checkpoint.pt`` beside it (the final agent, with its own actor).
+of the run's ``checkpoint.pt`` beside it (the final agent, with its own actor). Version 3 (issue 15) adds an
+``encoder`` entry -- the :class:`~.encoders.PixelEncoder`'s spec and weights -- for a policy acting on the user
+observation (``obs_dim`` is then the number of proprio values beside the image); it holds no critic (the
+instructor reads the paper state). Policies without an encoder are still written as version 2, so older
+releases read them.
 """
 
 from __future__ import annotations
@@ -22,6 +26,7 @@ import numpy as np
 import torch
 
 from .._io import write_with
+from .encoders import PROPRIO_KEYS, PixelEncoder, pixel_obs, proprio_dim
 from .networks import QEnsemble, TanhGaussianPolicy, ValueNetwork
 
 if TYPE_CHECKING:
@@ -29,7 +34,8 @@ if TYPE_CHECKING:
 
 POLICY_FORMAT = "hysteroguide-policy"
 POLICY_VERSION = 2
-READABLE_POLICY_VERSIONS = (1, 2)
+ENCODER_POLICY_VERSION = 3  # a policy with an image encoder (issue 15)
+READABLE_POLICY_VERSIONS = (1, 2, 3)
 MAX_AGENT_STATES = 20_000  # agent states kept with the critic (a uniform subsample beyond this): ~1 MB [E]
 
 
@@ -120,15 +126,30 @@ class TrainedPolicy:
     info: dict[str, Any]
     path: Path | None = None
     critic: PolicyCritic | None = None
+    encoder: PixelEncoder | None = None  # the user observation's image encoder (format 3)
 
     @torch.no_grad()
-    def __call__(self, obs: np.ndarray) -> np.ndarray:
-        o = torch.as_tensor(np.asarray(obs, dtype=np.float32)).unsqueeze(0)
+    def __call__(self, obs: np.ndarray | dict[str, np.ndarray]) -> np.ndarray:
+        if self.encoder is not None:
+            o = self.encoder(pixel_obs(obs))
+        else:
+            o = torch.as_tensor(np.asarray(obs, dtype=np.float32)).unsqueeze(0)
         return self.net.deterministic(o).squeeze(0).numpy().astype(np.float32)
 
     def check_env(self, env: gym.Env) -> None:
         """Refuse an environment whose spaces differ from the ones the policy was trained on."""
-        obs_shape, act_shape = env.observation_space.shape, env.action_space.shape
+        space, act_shape = env.observation_space, env.action_space.shape
+        if self.encoder is not None:
+            image = tuple(self.encoder.image_shape)
+            ok = isinstance(space, gym.spaces.Dict) and set(space.spaces) >= {"image", *PROPRIO_KEYS} and \
+                space["image"].shape == image and proprio_dim(space) == self.obs_dim
+            if not ok or act_shape != (self.act_dim,):
+                raise PolicyError(f"{self.path or 'policy'}: trained on the user observation (image {image}, "
+                                  f"{self.obs_dim} pose and force values) and actions ({self.act_dim},); the "
+                                  f"environment has {space} and {act_shape} (make it with "
+                                  f"observation_mode='user' and the policy's env settings)")
+            return
+        obs_shape = space.shape
         if obs_shape != (self.obs_dim,) or act_shape != (self.act_dim,):
             raise PolicyError(f"{self.path or 'policy'}: trained for observations ({self.obs_dim},) and actions "
                               f"({self.act_dim},); the environment has {obs_shape} and {act_shape}")
@@ -136,14 +157,20 @@ class TrainedPolicy:
 
 def save_policy(path: str | Path, net: TanhGaussianPolicy, *, obs_dim: int, act_dim: int, hidden_sizes: tuple,
                 log_std_bounds: tuple[float, float], env_settings: dict[str, Any],
-                info: dict[str, Any] | None = None, critic: dict[str, Any] | None = None) -> Path:
-    """Write a policy file (format version 2); ``critic`` is a :func:`critic_state` entry or None."""
-    data = {"format": POLICY_FORMAT, "version": POLICY_VERSION, "obs_dim": obs_dim, "act_dim": act_dim,
+                info: dict[str, Any] | None = None, critic: dict[str, Any] | None = None,
+                encoder: PixelEncoder | None = None) -> Path:
+    """Write a policy file (format version 2; 3 with an image ``encoder``); ``critic`` is a :func:`critic_state`
+    entry or None."""
+    version = POLICY_VERSION if encoder is None else ENCODER_POLICY_VERSION
+    data = {"format": POLICY_FORMAT, "version": version, "obs_dim": obs_dim, "act_dim": act_dim,
             "hidden_sizes": list(hidden_sizes), "log_std_bounds": list(log_std_bounds),
             "state_dict": {k: v.detach().clone() for k, v in net.state_dict().items()},
             "env_settings": env_settings, "info": info or {}}
     if critic is not None:
         data["critic"] = critic
+    if encoder is not None:
+        data["encoder"] = {"spec": encoder.spec(),
+                           "state_dict": {k: v.detach().clone() for k, v in encoder.state_dict().items()}}
     return write_with(path, lambda p: torch.save(data, p))
 
 
@@ -173,7 +200,13 @@ def load_policy(path: str | Path) -> TrainedPolicy:
     data = read_versioned(path, POLICY_FORMAT, READABLE_POLICY_VERSIONS, "policy file", PolicyError)
     try:
         lo, hi = data["log_std_bounds"]
-        net = TanhGaussianPolicy(int(data["obs_dim"]), int(data["act_dim"]), tuple(data["hidden_sizes"]), lo, hi)
+        encoder = None
+        if data.get("encoder") is not None:
+            encoder = PixelEncoder.from_spec(data["encoder"]["spec"])
+            encoder.load_state_dict(data["encoder"]["state_dict"])
+            encoder.eval()
+        in_dim = encoder.out_dim if encoder is not None else int(data["obs_dim"])
+        net = TanhGaussianPolicy(in_dim, int(data["act_dim"]), tuple(data["hidden_sizes"]), lo, hi)
         net.load_state_dict(data["state_dict"])
         critic = (_load_critic(data["critic"], int(data["obs_dim"]), int(data["act_dim"]), net, f"{path}")
                   if data.get("critic") is not None else None)
@@ -181,7 +214,7 @@ def load_policy(path: str | Path) -> TrainedPolicy:
         raise PolicyError(f"{path}: damaged policy file ({type(exc).__name__}: {str(exc).splitlines()[0]})") from None
     net.eval()
     return TrainedPolicy(net, int(data["obs_dim"]), int(data["act_dim"]), dict(data.get("env_settings") or {}),
-                         dict(data.get("info") or {}), path, critic)
+                         dict(data.get("info") or {}), path, critic, encoder)
 
 
 def load_critic(path: str | Path) -> PolicyCritic:
@@ -192,6 +225,9 @@ def load_critic(path: str | Path) -> PolicyCritic:
     policy = load_policy(path)
     if policy.critic is not None:
         return policy.critic
+    if policy.encoder is not None:
+        raise PolicyError(f"{path}: the policy acts on the user observation (the endoscope image); the instructor's "
+                          f"critic reads the paper state, so use a policy trained with the paper observation")
     ckpt = path.parent / "checkpoint.pt"
     if not ckpt.is_file():
         raise PolicyError(f"{path}: the policy file holds no critic and there is no checkpoint.pt beside it "

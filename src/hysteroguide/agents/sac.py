@@ -20,21 +20,37 @@ import torch
 
 from .buffers import Batch
 from .config import SACConfig
+from .encoders import PixelEncoder, PixelObs, augment, pixel_obs
 from .networks import QEnsemble, TanhGaussianPolicy, ValueNetwork
 
 
 class SAC:
-    """A SAC agent for ``obs_dim`` observations and ``act_dim`` actions in [-1, 1]."""
+    """A SAC agent for ``obs_dim`` observations and ``act_dim`` actions in [-1, 1].
 
-    def __init__(self, obs_dim: int, act_dim: int, config: SACConfig, seed: int = 0) -> None:
+    With ``image_shape`` (``config.observation == "user"``) the observations are :class:`~.encoders.PixelObs`:
+    ``obs_dim`` is then the number of proprio values beside the image, and a :class:`~.encoders.PixelEncoder`
+    turns them into the networks' input (no target copy of it: DrQ-v2's choice, see :mod:`.encoders`).
+    """
+
+    def __init__(self, obs_dim: int, act_dim: int, config: SACConfig, seed: int = 0, *,
+                 image_shape: tuple[int, int, int] | None = None, image_scale: float = 255.0) -> None:
         self.config = config
         self.obs_dim, self.act_dim = obs_dim, act_dim
+        self.image_shape = None if image_shape is None else tuple(int(v) for v in image_shape)
         c = config
+        if (self.image_shape is not None) != (c.observation == "user"):
+            raise ValueError(f"SACConfig.observation={c.observation!r} needs image_shape "
+                             f"{'given' if c.observation == 'user' else 'None'}")
         with torch.random.fork_rng(devices=[]):
             torch.manual_seed(seed)
-            self.policy = TanhGaussianPolicy(obs_dim, act_dim, c.hidden_sizes, c.log_std_min, c.log_std_max)
-            self.q = QEnsemble(obs_dim, act_dim, c.hidden_sizes, c.n_critics, layer_norm=c.layer_norm)
-            self.v = ValueNetwork(obs_dim, c.hidden_sizes) if c.variant == "paper" else None
+            self.encoder = None
+            in_dim = obs_dim
+            if self.image_shape is not None:
+                self.encoder = PixelEncoder(self.image_shape, obs_dim, c.encoder_features, image_scale)
+                in_dim = self.encoder.out_dim
+            self.policy = TanhGaussianPolicy(in_dim, act_dim, c.hidden_sizes, c.log_std_min, c.log_std_max)
+            self.q = QEnsemble(in_dim, act_dim, c.hidden_sizes, c.n_critics, layer_norm=c.layer_norm)
+            self.v = ValueNetwork(in_dim, c.hidden_sizes) if c.variant == "paper" else None
         # the paper's variant bootstraps from a target V; the modern one from target Qs
         self.target = copy.deepcopy(self.v if self.v is not None else self.q)
         self.target.requires_grad_(False)
@@ -43,6 +59,8 @@ class SAC:
         params = [*self.policy.parameters(), *self.q.parameters()]
         if self.v is not None:
             params += list(self.v.parameters())
+        if self.encoder is not None:
+            params += list(self.encoder.parameters())
         if c.learn_alpha:
             params.append(self.log_alpha)
         self.optimizer = torch.optim.Adam(params, lr=c.learning_rate, fused=True)  # one kernel for all tensors
@@ -51,20 +69,32 @@ class SAC:
         self.generator = torch.Generator().manual_seed(seed + 1)
         self.n_updates = 0
 
+    def encode(self, obs: torch.Tensor | PixelObs) -> torch.Tensor:
+        """The networks' input: the observation itself (vectors), or the encoder's features (images)."""
+        return obs if self.encoder is None else self.encoder(obs)
+
     @property
     def alpha(self) -> float:
         return float(self.log_alpha.detach().exp())
 
     # --- acting -------------------------------------------------------------------------------------------
     @torch.no_grad()
-    def act(self, obs: np.ndarray, deterministic: bool = False) -> np.ndarray:
-        o = torch.as_tensor(np.asarray(obs, dtype=np.float32)).unsqueeze(0)
+    def act(self, obs: np.ndarray | dict[str, np.ndarray], deterministic: bool = False) -> np.ndarray:
+        if self.encoder is not None:
+            o = self.encoder(pixel_obs(obs))
+        else:
+            o = torch.as_tensor(np.asarray(obs, dtype=np.float32)).unsqueeze(0)
         a = self.policy.deterministic(o) if deterministic else self.policy.sample(o, self.generator)[0]
         return a.squeeze(0).numpy().astype(np.float32)
 
     # --- learning -----------------------------------------------------------------------------------------
     def update(self, batch: Batch) -> dict[str, torch.Tensor]:
-        """One gradient step of every network on ``batch``; returns the (detached) losses."""
+        """One gradient step of every network on ``batch``; returns the (detached) losses. Image observations
+        are first augmented, s and s' each with its own random shift (DrQ, K = M = 1 as in DrQ-v2)."""
+        if self.encoder is not None and self.config.image_shift_px > 0:
+            pad, g = self.config.image_shift_px, self.generator
+            batch = Batch(augment(batch.obs, pad, g), batch.act, batch.rew, augment(batch.next_obs, pad, g),
+                          batch.done)
         losses = self.update_paper(batch) if self.config.variant == "paper" else self.update_modern(batch)
         self.n_updates += 1
         return losses
@@ -99,24 +129,36 @@ class SAC:
         J_Q  = sum_k E [ 1/2 (Q_k(s,a) - y)^2 ]
         J_pi = E [ alpha log pi(a|s) - Qbar(s,a) ],  Qbar = min over members (<= 2) or their mean (ensembles)
         J_alpha = E [ -log alpha (log pi(a|s) + target_entropy) ]
+
+        With an image encoder f (SAC-AE, Yarats et al. 2019; DrQ, Kostrikov et al. 2020; DrQ-v2, Yarats et al.
+        2021) every s above is f(s): J_Q trains f; the target reads f(s') without gradient (no target encoder, as
+        in DrQ-v2); pi and J_pi read f(s) detached, so the actor's loss does not reach the encoder.
         """
+        losses = self.modern_losses(b)
+        self._step(losses["critic_loss"] + losses["actor_loss"] + losses["alpha_loss"])
+        return {k: v.detach() for k, v in losses.items()}
+
+    def modern_losses(self, b: Batch) -> dict[str, torch.Tensor]:
+        """:meth:`update_modern`'s losses, still attached to their graphs (no step taken)."""
         c, alpha = self.config, self.log_alpha.exp()
+        z = self.encode(b.obs)
         with torch.no_grad():
-            a_next, logp_next = self.policy.sample(b.next_obs, self.generator)
-            q_next = self.target(b.next_obs, a_next)
+            z_next = self.encode(b.next_obs)
+            a_next, logp_next = self.policy.sample(z_next, self.generator)
+            q_next = self.target(z_next, a_next)
             if c.critic_subset < c.n_critics:
                 q_next = q_next[torch.randperm(c.n_critics, generator=self.generator)[:c.critic_subset]]
             y = b.rew + c.gamma * (1.0 - b.done) * (q_next.min(0).values - alpha * logp_next)
-        q_loss = 0.5 * (self.q(b.obs, b.act) - y).pow(2).mean(1).sum()
-        a_new, logp = self.policy.sample(b.obs, self.generator)
+        q_loss = 0.5 * (self.q(z, b.act) - y).pow(2).mean(1).sum()
+        z = z.detach()
+        a_new, logp = self.policy.sample(z, self.generator)
         self.q.requires_grad_(False)
-        q_all = self.q(b.obs, a_new)
+        q_all = self.q(z, a_new)
         self.q.requires_grad_(True)
         q_new = q_all.min(0).values if c.n_critics <= 2 else q_all.mean(0)
         pi_loss = (alpha.detach() * logp - q_new).mean()
         alpha_loss = self._alpha_loss(logp)
-        self._step(q_loss + pi_loss + alpha_loss)
-        return {"critic_loss": q_loss.detach(), "actor_loss": pi_loss.detach(), "alpha_loss": alpha_loss.detach(),
+        return {"critic_loss": q_loss, "actor_loss": pi_loss, "alpha_loss": alpha_loss,
                 "entropy": -logp.detach().mean(), "q": q_new.detach().mean()}
 
     def _alpha_loss(self, logp: torch.Tensor) -> torch.Tensor:
@@ -136,7 +178,8 @@ class SAC:
         return {"policy": self.policy.state_dict(), "q": self.q.state_dict(),
                 "v": self.v.state_dict() if self.v is not None else None, "target": self.target.state_dict(),
                 "log_alpha": self.log_alpha.detach().clone(), "optimizer": self.optimizer.state_dict(),
-                "generator": self.generator.get_state(), "n_updates": self.n_updates}
+                "generator": self.generator.get_state(), "n_updates": self.n_updates,
+                **({"encoder": self.encoder.state_dict()} if self.encoder is not None else {})}
 
     def load_state_dict(self, state: dict[str, Any]) -> None:
         self.policy.load_state_dict(state["policy"])
@@ -144,6 +187,8 @@ class SAC:
         if self.v is not None:
             self.v.load_state_dict(state["v"])
         self.target.load_state_dict(state["target"])
+        if self.encoder is not None:
+            self.encoder.load_state_dict(state["encoder"])
         with torch.no_grad():
             self.log_alpha.copy_(state["log_alpha"])
         self.optimizer.load_state_dict(state["optimizer"])
@@ -152,6 +197,7 @@ class SAC:
 
     def parameters_vector(self) -> torch.Tensor:
         """Every learned parameter flattened (for comparing two agents)."""
-        nets = [self.policy, self.q, self.target] + ([self.v] if self.v is not None else [])
+        nets = [self.policy, self.q, self.target] + ([self.v] if self.v is not None else []) + \
+            ([self.encoder] if self.encoder is not None else [])
         return torch.cat([p.detach().reshape(-1) for n in nets for p in n.parameters()]
                          + [self.log_alpha.detach().reshape(1)])

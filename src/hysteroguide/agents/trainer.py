@@ -35,11 +35,12 @@ import numpy as np
 import torch
 
 from .._io import write_text, write_with
-from ..datasets import Transitions
+from ..datasets import ImageDemos, Transitions
 from ..envs.rollout import run_episode
 from ..envs.settings import env_settings
-from .buffers import Batch, TransitionBuffer
+from .buffers import Batch, ImageTransitionBuffer, TransitionBuffer
 from .config import TrainConfig, config_from_dict, config_to_dict, config_to_toml
+from .pixels import image_agent
 from .policy import critic_state, critic_weights, read_versioned, save_policy
 from .sac import SAC
 
@@ -97,7 +98,8 @@ class BatchSchedule:
 class Trainer:
     """Runs (or resumes) one training run in ``run_dir``; see the module doc for what it writes."""
 
-    def __init__(self, config: TrainConfig, run_dir: str | Path, env: gym.Env, *, demos: Transitions | None = None,
+    def __init__(self, config: TrainConfig, run_dir: str | Path, env: gym.Env, *,
+                 demos: Transitions | ImageDemos | None = None,
                  eval_env: gym.Env | None = None, resume: bool = False,
                  on_episode: Callable[[dict[str, Any]], None] | None = None,
                  on_pretrain: Callable[[int, int], None] | None = None, tensorboard: bool = True,
@@ -121,16 +123,23 @@ class Trainer:
         c, s = config.sac, config.schedule
         if s.uses_demos and (demos is None or len(demos.rewards) == 0):
             raise TrainingError("this schedule learns from demonstrations: pass a demo dataset (--demos DIR)")
-        obs_dim = int(np.prod(env.observation_space.shape))
-        act_dim = int(np.prod(env.action_space.shape))
-        if demos is not None and (demos.observations.shape[1:] != (obs_dim,) or demos.actions.shape[1:] != (act_dim,)):
-            raise TrainingError(f"the demo dataset's observations {demos.observations.shape[1:]} / actions "
-                                f"{demos.actions.shape[1:]} do not fit the environment ({obs_dim},) / ({act_dim},)")
-        self.agent = SAC(obs_dim, act_dim, c, seed=s.seed)
-        self.demos = (TransitionBuffer.from_arrays(demos.observations, demos.actions, demos.rewards,
-                                                   demos.next_observations, demos.terminations)
-                      if demos is not None and s.uses_demos else None)
-        self.replay = TransitionBuffer(s.buffer_size, obs_dim, act_dim)
+        self.demos: TransitionBuffer | ImageTransitionBuffer | None
+        self.replay: TransitionBuffer | ImageTransitionBuffer
+        if c.observation == "user":  # image, pose, force: the CNN encoder and uint8 image buffers
+            self.agent, self.demos, self.replay = image_agent(env, config, demos, TrainingError)
+        else:
+            obs_dim = int(np.prod(env.observation_space.shape))
+            act_dim = int(np.prod(env.action_space.shape))
+            if demos is not None and (demos.observations.shape[1:] != (obs_dim,)
+                                      or demos.actions.shape[1:] != (act_dim,)):
+                raise TrainingError(f"the demo dataset's observations {demos.observations.shape[1:]} / actions "
+                                    f"{demos.actions.shape[1:]} do not fit the environment ({obs_dim},) / "
+                                    f"({act_dim},)")
+            self.agent = SAC(obs_dim, act_dim, c, seed=s.seed)
+            self.demos = (TransitionBuffer.from_arrays(demos.observations, demos.actions, demos.rewards,
+                                                       demos.next_observations, demos.terminations)
+                          if demos is not None and s.uses_demos else None)
+            self.replay = TransitionBuffer(s.buffer_size, obs_dim, act_dim)
         self.sampler = torch.Generator().manual_seed(s.seed + 2)
         self.schedule = BatchSchedule(s.demo_fraction, s.replay_per_expert, self.demos is not None)
         self.episode = 0
@@ -189,7 +198,7 @@ class Trainer:
             if self.best is not None and self.best["episode"] != self.episode:
                 self.save_policy(self.run_dir / LAST_POLICY_FILE)
                 self.save_policy(policy_path, self.best["policy"], self.best["episode"], self.best.get("critic"),
-                                 self.best.get("env_steps"))
+                                 self.best.get("env_steps"), self.best.get("encoder"))
         finally:
             if self.writer is not None:
                 self.writer.close()
@@ -289,19 +298,26 @@ class Trainer:
             self.best = {"score": score, "episode": self.episode,
                          "policy": {k: v.detach().clone() for k, v in self.agent.policy.state_dict().items()},
                          "critic": critic_weights(self.agent), "env_steps": self.env_steps}
+            if self.agent.encoder is not None:  # the actor acts through the encoder of the same moment
+                self.best["encoder"] = {k: v.detach().clone() for k, v in self.agent.encoder.state_dict().items()}
         row["eval/best_episode"] = self.best["episode"]
 
     def save_policy(self, path: str | Path, weights: dict[str, torch.Tensor] | None = None,
                     episode: int | None = None, critic: dict[str, Any] | None = None,
-                    env_steps: int | None = None) -> Path:
+                    env_steps: int | None = None, encoder_weights: dict[str, torch.Tensor] | None = None) -> Path:
         """The current actor and critic (or ``weights`` and ``critic`` from ``episode``, when the agent had taken
         ``env_steps``) as a policy file. The critic's agent states are the replay buffer's observations up to that
         moment (exactly those while the buffer has not wrapped; otherwise the buffer as it is). A selected actor
-        from a checkpoint older than issue 10 has no stored critic: it is saved without one."""
+        from a checkpoint older than issue 10 has no stored critic: it is saved without one. An image agent's
+        actor is saved with its encoder (``encoder_weights`` with ``weights``) and without a critic."""
         c = self.config.sac
-        net = self.agent.policy
+        net, encoder = self.agent.policy, self.agent.encoder
         entry = None
-        if weights is None:
+        if encoder is not None:  # no critic entry: the instructor's critic reads the paper state
+            if encoder_weights is not None:
+                encoder = copy.deepcopy(encoder)
+                encoder.load_state_dict(encoder_weights)
+        elif weights is None:
             entry = critic_state(self.agent, self.replay.obs[:len(self.replay)])
         elif critic is not None:
             n = len(self.replay)
@@ -317,7 +333,7 @@ class Trainer:
                            info={"preset": self.config.preset, "episode": self.episode if episode is None else
                                  episode, "episodes_trained": self.episode, "seed": self.config.schedule.seed,
                                  "env_steps": self.env_steps, "updates": self.agent.n_updates,
-                                 "selected_by_evaluation": weights is not None}, critic=entry)
+                                 "selected_by_evaluation": weights is not None}, critic=entry, encoder=encoder)
 
     # --- files --------------------------------------------------------------------------------------------
     def _open_run_dir(self, resume: bool) -> dict[str, Any] | None:

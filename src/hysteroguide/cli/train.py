@@ -24,7 +24,8 @@ from ._common import (
 
 def train(
     out: OutOpt,
-    preset: Annotated[str, typer.Option(help="Learning process: paper (the seed paper's) or fast (modern).")] = "fast",
+    preset: Annotated[str, typer.Option(help="Learning process: paper (the seed paper's), fast (modern) or "
+                                                     "fast-user (fast on the endoscope image, pose, force).")] = "fast",
     episodes: Annotated[int | None, typer.Option(help="Training episodes (default: the preset's).")] = None,
     seed: Annotated[int, typer.Option(help="Run seed (weights, exploration, episode starts).")] = 0,
     demos: Annotated[Path | None, typer.Option(help="Demo dataset folder ('demos generate --out'); default: the "
@@ -85,11 +86,18 @@ def train(
     # over a bank, the demonstrations are the default anatomy's cohort (or --demos): the cohort across the bank's
     # anatomies is not built yet (issue 14); the observation is relative to each canal, so they still apply
     demo_params = AnatomyParams() if anatomies is not None else params
-    transitions, demos_root = _demos_for(demos, demo_params) if cfg.schedule.uses_demos else (None, None)
+    user = cfg.sac.observation == "user"
+    transitions, demos_root = (_demos_for(demos, demo_params, cfg.sac.image_px if user else None)
+                               if cfg.schedule.uses_demos else (None, None))
     build(params)
     from ..envs.cervical_passage import CervicalPassageEnv
+    from ..envs.config import EnvConfig
 
-    env = CervicalPassageEnv(params, randomization=randomization)
+    if user:  # the endoscope image, pose and force (issue 15); randomised starts from the env's reset noise
+        env = CervicalPassageEnv(params, config=EnvConfig(camera_observation_px=cfg.sac.image_px),
+                                 randomization=randomization, observation_mode="user")
+    else:
+        env = CervicalPassageEnv(params, randomization=randomization)
     s = cfg.schedule
     with training_bar() as bar:
         pre = bar.add_task("pretraining on demos", total=s.pretrain_updates, stats="")
@@ -134,9 +142,10 @@ def _bank_randomization(split: str, set_: list[str] | None, size: int | None):
     return AnatomyRandomization.from_bank([e.params for e in built.entries], f"{spec.tag} {split}")
 
 
-def _demos_for(demos: Path | None, params: AnatomyParams):
-    """Transitions of ``--demos DIR``, or of the default cohort (generated once into the cache, with progress)."""
-    from ..datasets import DatasetError, load_demos
+def _demos_for(demos: Path | None, params: AnatomyParams, image_px: int | None = None):
+    """Transitions of ``--demos DIR``, or of the default cohort (generated once into the cache, with progress);
+    with ``image_px`` (the user observation) the same episodes replayed through the camera (made once, cached)."""
+    from ..datasets import DatasetError, cached_demo_images, load_demos
 
     if demos is None:
         from ..experts.generate import default_demos, default_demos_root
@@ -150,7 +159,13 @@ def _demos_for(demos: Path | None, params: AnatomyParams):
                 root = default_demos(params, progress=lambda ep: bar.update(task, advance=1))
         demos = root
     try:
-        return load_demos(demos).transitions(), demos
+        loaded = load_demos(demos)
+        if image_px is None:
+            return loaded.transitions(), demos
+        with progress_bar() as bar:
+            task = bar.add_task("demos through the camera", total=len(loaded))
+            return cached_demo_images(loaded, image_px=image_px,
+                                      progress=lambda i, n: bar.update(task, completed=i)), demos
     except DatasetError as exc:
         fail(str(exc))
 

@@ -3,6 +3,7 @@
 >>> ds = DemoDataset.create(DIR, env)                    # DIR/hysteroguide/cervical-passage/experts-v0/
 >>> rec = ds.recorder(env, metadata={"expert": "E1"})    # appends each finished episode atomically
 >>> demos = load_demos(DIR)                              # numpy episodes, transitions(), trajectories()
+>>> images = cached_demo_images(demos, image_px=64)      # replayed through the camera (the user observation)
 
 ``MINARI_DATASETS_PATH=DIR`` makes ``minari.load_dataset("hysteroguide/cervical-passage/experts-v0")`` read it.
 Needs h5py (``pip install "minari[hdf5]"``).
@@ -10,6 +11,7 @@ Needs h5py (``pip install "minari[hdf5]"``).
 
 from __future__ import annotations
 
+from .images import ImageDemos, cached_demo_images, render_demo_images
 from .recorder import DEFAULT_INFO_KEYS, EpisodeRecorder, RecordedEpisode
 from .store import (
     AUTHOR,
@@ -33,9 +35,12 @@ __all__ = [
     "DemoEpisode",
     "Demos",
     "EpisodeRecorder",
+    "ImageDemos",
     "RecordedEpisode",
     "Transitions",
+    "cached_demo_images",
     "create_dataset",
     "dataset_dir",
     "load_demos",
+    "render_demo_images",
 ]

@@ -1,0 +1,54 @@
+"""The trainer's pieces for the user observation (issue 15): the agent and its buffers from the env's ``Dict`` space.
+
+The paper observation is a flat Box and goes into :class:`~.buffers.TransitionBuffer` and MLPs; the user
+observation (image, pose, force) goes into :class:`~.buffers.ImageTransitionBuffer` and a SAC agent with a
+:class:`~.encoders.PixelEncoder`. The demonstrations for it are an :class:`~hysteroguide.datasets.ImageDemos`
+(the expert cohort replayed through the camera, :mod:`hysteroguide.datasets.images`).
+"""
+
+from __future__ import annotations
+
+from typing import Any
+
+import gymnasium as gym
+import numpy as np
+import torch
+
+from .buffers import ImageTransitionBuffer
+from .config import TrainConfig
+from .encoders import PROPRIO_KEYS, proprio_dim
+from .sac import SAC
+
+
+def image_agent(env: gym.Env, config: TrainConfig, demos: Any, error: type[ValueError]
+                ) -> tuple[SAC, ImageTransitionBuffer | None, ImageTransitionBuffer]:
+    """(agent, demo buffer or None, replay buffer) for ``env``'s user observation; ``error`` (one line) when the
+    env or the demos do not fit the configuration."""
+    c, s = config.sac, config.schedule
+    space = env.observation_space
+    if not isinstance(space, gym.spaces.Dict) or not set(space.spaces) >= {"image", *PROPRIO_KEYS}:
+        raise error(f"SACConfig.observation='user' needs the user observation (image, pose, force); the env has "
+                    f"{space} (make it with observation_mode='user')")
+    image = space["image"]
+    if image.shape[:2] != (c.image_px, c.image_px):
+        raise error(f"the env's image is {image.shape[0]} px, the configuration's image_px is {c.image_px} (set "
+                    f"EnvConfig.camera_observation_px={c.image_px})")
+    n_proprio, act_dim = proprio_dim(space), int(np.prod(env.action_space.shape))
+    scale = 255.0 if image.dtype == np.uint8 else float(np.max(image.high))
+    agent = SAC(n_proprio, act_dim, c, seed=s.seed, image_shape=tuple(image.shape), image_scale=scale)
+    demo_buffer = None
+    if demos is not None and s.uses_demos:
+        if not hasattr(demos, "images"):
+            raise error("the user observation learns from demonstrations with images: replay the cohort through "
+                        "the camera (hysteroguide.datasets.render_demo_images) and pass that")
+        if demos.images.shape[1:] != image.shape or demos.images.dtype != image.dtype or \
+                demos.proprio.shape[1:] != (n_proprio,) or demos.actions.shape[1:] != (act_dim,):
+            raise error(f"the image demos ({demos.images.shape[1:]} {demos.images.dtype}, {demos.proprio.shape[1:]}, "
+                        f"actions {demos.actions.shape[1:]}) do not fit the environment ({image.shape} "
+                        f"{image.dtype}, ({n_proprio},), ({act_dim},))")
+        demo_buffer = ImageTransitionBuffer.from_frames(demos.images, demos.proprio, demos.obs_frame,
+                                                        demos.next_frame, demos.actions, demos.rewards,
+                                                        demos.terminations)
+    replay = ImageTransitionBuffer(s.buffer_size, tuple(image.shape), torch.from_numpy(np.zeros(0, image.dtype)).dtype,
+                                   n_proprio, act_dim)
+    return agent, demo_buffer, replay

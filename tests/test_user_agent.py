@@ -1,0 +1,210 @@
+"""The agent on the user observation (issue 15): the CNN encoder's gradients, DrQ's random shift, the uint8 image
+buffer, the cohort replayed through the camera, and a tiny fast-user run on the small anatomy (policy file,
+resume, play)."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+import torch
+from typer.testing import CliRunner
+
+from hysteroguide.agents import PRESETS, SAC, PolicyError, Trainer, load_checkpoint, load_policy, read_metrics
+from hysteroguide.agents.buffers import Batch, ImageTransitionBuffer
+from hysteroguide.agents.encoders import PixelEncoder, PixelObs, random_shift, shift_images
+from hysteroguide.cli import app
+from hysteroguide.datasets import render_demo_images
+from hysteroguide.envs import EnvConfig
+from hysteroguide.envs.cervical_passage import CervicalPassageEnv
+from hysteroguide.render import RenderUnavailable, context
+
+PX = 64
+
+
+@pytest.fixture(scope="module")
+def gl():
+    try:
+        return context.gl_context()
+    except RenderUnavailable as exc:
+        pytest.skip(f"EGL is unavailable here: {exc}")
+
+
+def pixel_batch(n: int, seed: int = 0) -> Batch:
+    g = torch.Generator().manual_seed(seed)
+
+    def obs() -> PixelObs:
+        return PixelObs(torch.randint(0, 256, (n, PX, PX, 3), dtype=torch.uint8, generator=g),
+                        torch.randn(n, 9, generator=g))
+
+    return Batch(obs(), torch.rand(n, 5, generator=g) * 2 - 1, torch.randn(n, generator=g), obs(), torch.zeros(n))
+
+
+def user_agent(**sac) -> SAC:
+    cfg = PRESETS["fast-user"].replace(**{f"sac.{k}": v for k, v in sac.items()})
+    return SAC(9, 5, cfg.sac, seed=0, image_shape=(PX, PX, 3))
+
+
+# --- the encoder --------------------------------------------------------------------------------------------
+def test_encoder_output_is_features_then_the_proprio_numbers():
+    enc = PixelEncoder((PX, PX, 3), 9, feature_dim=50)
+    b = pixel_batch(4)
+    z = enc(b.obs)
+    assert z.shape == (4, 59) and enc.out_dim == 59
+    assert torch.equal(z[:, 50:], b.obs.proprio)  # appended unchanged after the conv trunk
+    assert torch.all(z[:, :50].abs() <= 1.0)  # LayerNorm + tanh (SAC-AE)
+
+
+def test_the_critic_trains_the_encoder_and_the_actor_does_not():
+    agent = user_agent()
+    losses = agent.modern_losses(pixel_batch(8))
+    convs = [p for p in agent.encoder.convs.parameters()]
+    g_critic = torch.autograd.grad(losses["critic_loss"], convs, retain_graph=True, allow_unused=True)
+    assert all(g is not None and g.abs().sum() > 0 for g in g_critic)
+    g_actor = torch.autograd.grad(losses["actor_loss"], convs, retain_graph=True, allow_unused=True)
+    assert all(g is None for g in g_actor)
+    # the actor's loss still reaches the actor
+    g_pi = torch.autograd.grad(losses["actor_loss"], list(agent.policy.parameters()), allow_unused=True)
+    assert any(g is not None and g.abs().sum() > 0 for g in g_pi)
+
+
+def test_one_update_changes_the_conv_weights_and_stays_deterministic():
+    a, b = user_agent(batch_size=8), user_agent(batch_size=8)
+    before = [p.detach().clone() for p in a.encoder.parameters()]
+    batch = pixel_batch(8)
+    a.update(batch)
+    b.update(batch)
+    assert any(not torch.equal(x, p) for x, p in zip(before, a.encoder.parameters(), strict=True))
+    assert torch.equal(a.parameters_vector(), b.parameters_vector())
+
+
+# --- DrQ's random shift -----------------------------------------------------------------------------------
+def test_a_shift_is_a_translation_with_replicate_padding():
+    img = np.arange(2 * 10 * 12 * 3, dtype=np.uint8).reshape(2, 10, 12, 3)
+    dy, dx = torch.tensor([2, -4]), torch.tensor([-3, 1])
+    out = shift_images(torch.from_numpy(img), dy, dx).numpy()
+    pad = 4
+    padded = np.pad(img, ((0, 0), (pad, pad), (pad, pad), (0, 0)), mode="edge")
+    for k in range(2):
+        y, x = pad + int(dy[k]), pad + int(dx[k])
+        assert np.array_equal(out[k], padded[k, y:y + 10, x:x + 12])
+    assert np.array_equal(out[0, :-2, 3:], img[0, 2:, :-3])  # the interior is the image moved by (2, -3)
+    assert out.dtype == np.uint8
+
+
+def test_random_shifts_are_seeded_and_within_the_pad():
+    img = torch.from_numpy(np.random.default_rng(0).integers(0, 256, (16, PX, PX, 3), dtype=np.uint8))
+    a = random_shift(img, 4, torch.Generator().manual_seed(3))
+    b = random_shift(img, 4, torch.Generator().manual_seed(3))
+    c = random_shift(img, 4, torch.Generator().manual_seed(4))
+    assert torch.equal(a, b) and not torch.equal(a, c)
+    offsets = torch.randint(-4, 5, (2, 16), generator=torch.Generator().manual_seed(3))
+    assert torch.equal(a, shift_images(img, offsets[0], offsets[1]))
+    assert torch.equal(random_shift(img, 0, torch.Generator()), img)
+
+
+# --- the image buffer ---------------------------------------------------------------------------------------
+def _obs(k: int) -> dict[str, np.ndarray]:
+    return {"image": np.full((PX, PX, 3), k, np.uint8), "pose": np.full(6, k, np.float32),
+            "force": np.zeros(3, np.float32)}
+
+
+def test_the_image_buffer_stores_each_frame_once_in_uint8_and_drops_the_oldest():
+    buf = ImageTransitionBuffer(6, (PX, PX, 3), torch.uint8, 9, 5, frame_capacity=8)
+    for episode in (0, 100):
+        for t in range(4):  # 4 steps: 5 frames
+            buf.add(_obs(episode + t), np.zeros(5), float(episode + t), _obs(episode + t + 1), t == 3)
+    assert buf.frames.dtype == torch.uint8 and buf.frames_written == 10
+    # 8 frames: the second episode's 5 and the last 3 of the first, which hold its last 2 transitions
+    assert len(buf) == 6 and sorted(buf.observations().image[:, 0, 0, 0].tolist()) == [2, 3, 100, 101, 102, 103]
+    b = buf.sample(64, torch.Generator().manual_seed(0))
+    # every sampled transition's images are its own: s' is one more than s
+    assert torch.equal(b.next_obs.image[:, 0, 0, 0].long(), b.obs.image[:, 0, 0, 0].long() + 1)
+    assert torch.equal(b.rew.long(), b.obs.image[:, 0, 0, 0].long())
+    again = ImageTransitionBuffer(6, (PX, PX, 3), torch.uint8, 9, 5, frame_capacity=8)
+    again.load_state_dict(buf.state_dict())
+    c = again.sample(64, torch.Generator().manual_seed(0))
+    assert torch.equal(c.obs.image, b.obs.image) and torch.equal(c.act, b.act)
+
+
+# --- demonstrations through the camera ---------------------------------------------------------------------
+@pytest.fixture(scope="module")
+def demo_images(small_demos, gl):
+    _, demos = small_demos
+    return render_demo_images(demos, image_px=PX, episodes=[0])
+
+
+def test_replayed_demo_images_are_the_cameras_images_of_the_stored_states(small_demos, small_params, demo_images):
+    from hysteroguide.render import EndoscopeCamera
+
+    _, demos = small_demos
+    ep = demos[0]
+    d = demo_images
+    assert d.images.dtype == np.uint8 and d.images.shape == (ep.n_steps + 1, PX, PX, 3)
+    assert len(d) == ep.n_steps and np.array_equal(d.actions, ep.actions) and np.array_equal(d.rewards, ep.rewards)
+    assert d.metadata["max_tip_deviation_m"] == 0.0
+    # independently: the paper env stepped with the stored actions, its state drawn by a camera of its own
+    env = CervicalPassageEnv(small_params)
+    cam = EndoscopeCamera(env.anatomy, EnvConfig(camera_observation_px=PX).camera_spec(observation=True))
+    stored = ep.load_trajectory()
+    env.reset(seed=ep.seed)
+    checked = 0
+    for t in range(13):
+        if t in (0, 4, 12):
+            frame = cam.render(env.sim.scope_pose(), nodes=env.sim.node_positions())
+            assert np.array_equal(d.images[d.obs_frame[t]], frame.rgb), f"step {t}"
+            checked += 1
+        env.step(ep.actions[t])
+    cam.close()
+    assert checked == 3
+    np.testing.assert_array_equal(env.current_trajectory().tip_m, stored.tip_m[:len(env.current_trajectory().tip_m)])
+
+
+# --- a tiny fast-user run ----------------------------------------------------------------------------------
+def tiny_user(episodes: int):
+    return PRESETS["fast-user"].replace(**{
+        "schedule.episodes": episodes, "schedule.pretrain_updates": 10, "schedule.learning_starts": 32,
+        "schedule.checkpoint_every": 1, "schedule.buffer_size": 2000, "sac.batch_size": 16,
+        "schedule.eval_every": 1, "schedule.eval_episodes": 1})
+
+
+@pytest.fixture(scope="module")
+def user_env(small_params, gl):
+    return CervicalPassageEnv(small_params, config=EnvConfig(max_episode_time_s=2.0, camera_observation_px=PX),
+                              observation_mode="user")
+
+
+def test_a_tiny_fast_user_run_saves_a_policy_that_acts_the_same_and_resumes_exactly(user_env, demo_images,
+                                                                                     tmp_path):
+    once = Trainer(tiny_user(3), tmp_path / "once", user_env, demos=demo_images, tensorboard=False)
+    once.run()
+    Trainer(tiny_user(2), tmp_path / "twice", user_env, demos=demo_images, tensorboard=False).run()
+    Trainer(tiny_user(3), tmp_path / "twice", user_env, demos=demo_images, resume=True, tensorboard=False).run()
+    a = load_checkpoint(tmp_path / "once" / "checkpoint.pt")
+    b = load_checkpoint(tmp_path / "twice" / "checkpoint.pt")
+    assert a["episode"] == b["episode"] == 3 and a["env_steps"] == b["env_steps"] >= 150
+    for key in ("policy", "q", "target", "encoder"):
+        for name, value in a["agent"][key].items():
+            assert torch.equal(value, b["agent"][key][name]), f"{key}.{name}"
+    assert torch.equal(a["replay"]["frames"], b["replay"]["frames"])
+    assert a["replay"]["frames"].dtype == torch.uint8
+    rows = read_metrics(tmp_path / "once")
+    assert rows[0]["phase"] == "pretrain" and "eval/success_rate" in rows[-1]
+
+    final = tmp_path / "once" / "last_policy.pt"  # written when the evaluation selected an earlier actor
+    pol = load_policy(final if final.exists() else tmp_path / "once" / "policy.pt")
+    assert pol.encoder is not None and pol.critic is None and pol.env_settings["observation_mode"] == "user"
+    pol.check_env(user_env)
+    with pytest.raises(PolicyError, match="user observation"):
+        pol.check_env(CervicalPassageEnv(user_env.unwrapped.base_anatomy))
+    for seed in (5, 6):
+        obs, _ = user_env.reset(seed=seed)
+        assert np.array_equal(pol(obs), once.agent.act(obs, deterministic=True))
+        assert np.all(np.abs(pol(obs)) <= 1.0)
+
+
+def test_play_runs_a_user_policy(user_env, demo_images, tmp_path):
+    out = tmp_path / "run"
+    Trainer(tiny_user(1), out, user_env, demos=demo_images, tensorboard=False).run()
+    res = CliRunner().invoke(app, ["play", "--policy", str(out / "policy.pt"), "--episodes", "1"])
+    assert res.exit_code == 0, res.output
+    assert "Policy" in res.output
