@@ -183,7 +183,8 @@ def create_app(resources: Resources) -> FastAPI:
     @app.get("/api/stats")
     async def stats():
         return {"sessions": [s.stats.to_dict() for s in list(sessions)],
-                "active_trials": sum(1 for s in list(sessions) if s.loop is not None)}
+                "active_trials": sum(1 for s in list(sessions) if s.loop is not None),
+                "device": resources.device.status() if resources.device is not None else None}
 
     @app.get("/reports/{trainee}/{trial}/{name}")
     async def report(trainee: str, trial: str, name: str):
@@ -221,7 +222,8 @@ def create_app(resources: Resources) -> FastAPI:
         sender = asyncio.create_task(outbox.run())
         bucket = _Bucket(config.max_messages_per_s, config.burst_messages)
         outbox.put_text(json_message("welcome", limits={"max_message_bytes": config.max_message_bytes,
-                                                        "max_messages_per_s": config.max_messages_per_s}))
+                                                        "max_messages_per_s": config.max_messages_per_s},
+                                     device=resources.device.status() if resources.device is not None else None))
         reason = None
         try:
             while True:

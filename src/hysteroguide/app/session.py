@@ -5,7 +5,8 @@ env's control rate (30 Hz, 150 physics steps per simulated second) against the w
 to the event loop through a thread-safe callback, which keeps only the newest (the send window is the server's
 side of the worker's flow control). A loop that falls behind does not try to catch up (the trial runs slower
 than real time and the header's ``rt`` says so). Anything that goes wrong inside a trial ends that trial with a
-message, never the server.
+message, never the server. With a haptic device (:mod:`.device`, ``Resources.device``) the trial that holds it
+follows the device's hand while it is fresh and publishes the physics' state for its force loop.
 """
 
 from __future__ import annotations
@@ -16,6 +17,7 @@ import threading
 import time
 from collections import deque
 from collections.abc import Callable
+from contextlib import nullcontext
 from dataclasses import dataclass, field
 from typing import Any
 
@@ -92,6 +94,7 @@ class Resources:
     schedule: FadingSchedule = field(default_factory=FadingSchedule)
     pool: EnvPool | None = None
     critic: Any = None  # instructor.critic.CriticOpinion, or None (then the research view has no critic)
+    device: Any = None  # app.device.TrainerDevice (started), or None: no haptic device, keyboard / gamepad only
 
     def __post_init__(self) -> None:
         if self.pool is None:
@@ -108,6 +111,9 @@ class SessionStats:
     frames_dropped: int = 0
     overruns: int = 0
     messages: int = 0
+    device_steps: int = 0  # control steps driven by the haptic device
+    keyboard_steps: int = 0  # ... by the keyboard / gamepad
+    device: dict[str, Any] | None = None  # the device's status at the newest frame (None: no device option)
 
     def to_dict(self) -> dict[str, Any]:
         lat = np.asarray(self.latency_ms, dtype=float)
@@ -123,7 +129,8 @@ class SessionStats:
         return {"input_latency_ms": {"n": int(lat.size), "p50": pct(50), "p95": pct(95), "max": pct(100)},
                 "server_step_ms": dist(self.step_ms), "server_frame_ms": dist(self.frame_ms),
                 "frames_made": self.frames_made, "frames_sent": self.frames_sent,
-                "frames_dropped": self.frames_dropped, "overruns": self.overruns, "messages": self.messages}
+                "frames_dropped": self.frames_dropped, "overruns": self.overruns, "messages": self.messages,
+                "device_steps": self.device_steps, "keyboard_steps": self.keyboard_steps, "device": self.device}
 
 
 class RealTimeLoop(threading.Thread):
@@ -148,23 +155,41 @@ class RealTimeLoop(threading.Thread):
             s.send_text(json_message("error", message=f"the trainer is busy: {s.res.config.max_active_trials} "
                                                       "trials are running; try again in a minute"))
             return
+        device = s.res.device
+        scene = device.claim(self) if device is not None else None  # None: no device, or another trial holds it
         try:
-            trial = s.make_trial(env, self.start_msg)
+            trial = s.make_trial(env, self.start_msg, device_port=device.port if scene is not None else None)
             header, pos = trial.begin(secrets.randbits(31))
             if self.stop_event.is_set():
                 return
             self.trial = trial
             s.trial_started(self, trial)
-            s.publish_frame(encode_frame(header, pos))
-            self._loop(trial, env.dt)
+            from .device import SnapshotTap
+
+            with SnapshotTap(env, device, scene) if scene is not None else nullcontext():
+                s.publish_frame(encode_frame(self._with_device(header), pos))
+                self._loop(trial, env.dt, device if scene is not None else None)
             if trial.done and not self.stop_event.is_set():
                 s.trial_finished(trial)
         except Exception as exc:  # noqa: BLE001 - a trial that fails ends with a message, never the server
             s.trial_failed(self, f"the simulation stopped: {type(exc).__name__}: {exc}"[:200])
         finally:
+            if device is not None:
+                device.release(self)
             s.res.pool.release(env)
 
-    def _loop(self, trial: Trial, dt: float) -> None:
+    def _with_device(self, header: dict[str, Any]) -> dict[str, Any]:
+        """The device's status in the frame header; ``driving``: this frame's step followed the device."""
+        device = self.session.res.device
+        if device is not None:
+            status = device.status(self)
+            status["driving"] = header.get("input") == "device"
+            header["device"] = self.session.stats.device = status
+        return header
+
+    def _loop(self, trial: Trial, dt: float, device: Any = None) -> None:
+        """Step until the trial ends or is stopped; ``device`` (held by this trial) drives while it is fresh,
+        the page's keys / gamepad otherwise."""
         s = self.session
         next_t = last = time.monotonic()
         while not self.stop_event.is_set():
@@ -173,7 +198,13 @@ class RealTimeLoop(threading.Thread):
                 next_t = last = time.monotonic()
                 continue
             t0 = time.perf_counter()
-            header, pos = trial.step(s.current_axes())
+            target = device.target() if device is not None else None
+            header, pos = trial.step(s.current_axes(), target)
+            if target is not None:
+                s.stats.device_steps += 1
+            else:
+                s.stats.keyboard_steps += 1
+            self._with_device(header)
             now = time.monotonic()
             self.wall_time += now - last
             last = now
@@ -250,7 +281,7 @@ class TraineeSession:
                 return np.zeros(5)  # no word from the page: hold still (a dropped connection never drives)
             return self._axes.copy()
 
-    def make_trial(self, env: CervicalPassageEnv, msg: StartMsg) -> Trial:
+    def make_trial(self, env: CervicalPassageEnv, msg: StartMsg, device_port: int | None = None) -> Trial:
         folder = trainee_folder_name(msg.trainee, self.res.config.max_trainee_name)
         root = self.res.config.data_dir / folder
         number = len(list((root / "assessments").glob("trial-*"))) + 1 if root.exists() else 1
@@ -265,7 +296,8 @@ class TraineeSession:
         trial = Trial(env, instructor, number=number, cues=cues, sink=dataset, view=msg.view,
                       ghost_policy=self.res.policy,
                       metadata={"trainee": folder, "trial": number, "cues": cues, "input": msg.input,
-                                "optics_deg": msg.optics_deg, "source": "web trainer"})
+                                "optics_deg": msg.optics_deg, "source": "web trainer",
+                                "device": f"haptic, udp 127.0.0.1:{device_port}" if device_port else None})
         trial.trainee = folder
         return trial
 

@@ -5,8 +5,10 @@ person's command arrives in the **scope frame** of the endoscope image, as a per
 the scope, move the tip right / up on the screen, tilt the view up / turn it right. It is mapped to the env's
 world-frame ``Box(-1, 1, (5,))`` action with the same frame the instructor's arrow uses
 (:func:`~hysteroguide.instructor.cues.scope_frame`), so an arrow pointing right is answered by the key that moves
-right. Every trial is recorded by :class:`~hysteroguide.datasets.EpisodeRecorder` into the trainee's Minari
-dataset; the finished Trajectory is assessed against the expert cohort like any other attempt.
+right. A haptic device's pose (:mod:`.device`) is turned into the same action by
+:func:`.device.device_action` instead, when the session passes it. Every trial is recorded by
+:class:`~hysteroguide.datasets.EpisodeRecorder` into the trainee's Minari dataset; the finished Trajectory is
+assessed against the expert cohort like any other attempt.
 """
 
 from __future__ import annotations
@@ -24,6 +26,7 @@ from ..datasets import EpisodeRecorder
 from ..envs.cervical_passage import CervicalPassageEnv, axis_from_angles
 from ..instructor import Guidance, Instructor
 from ..instructor.cues import scope_frame
+from ..physics import ScopePose
 from ..physics.fem import map_bound_points
 from ..trajectory import Trajectory
 
@@ -103,6 +106,7 @@ class Trial:
         self.seq = 0
         self.last_guidance: Guidance | None = None
         self.step_cost_ms = 0.0
+        self.input_source = "keyboard"  # what drove the last step: "keyboard" (keys or gamepad) or "device"
         self._pos: np.ndarray | None = None
 
     def begin(self, seed: int) -> tuple[dict[str, Any], np.ndarray]:
@@ -114,13 +118,21 @@ class Trial:
         self.guidance = None
         return self.frame()
 
-    def step(self, axes: np.ndarray) -> tuple[dict[str, Any], np.ndarray]:
-        """One env step (1/30 s of simulated time) with the person's scope-frame command."""
+    def step(self, axes: np.ndarray, target: ScopePose | None = None) -> tuple[dict[str, Any], np.ndarray]:
+        """One env step (1/30 s of simulated time) with the person's scope-frame command, or, when ``target``
+        (a haptic device's hand pose, world frame) is given, towards that pose at the env's speed limits."""
         if self.done:
             raise RuntimeError("the trial has ended")
         t0 = time.perf_counter()
-        axis = axis_from_angles(float(self.obs[4]), float(self.obs[5]))
-        self.action = scope_axes_to_action(axes, axis)
+        if target is not None:
+            from .device import device_action
+
+            self.action = device_action(self.env, target)
+            self.input_source = "device"
+        else:
+            axis = axis_from_angles(float(self.obs[4]), float(self.obs[5]))
+            self.action = scope_axes_to_action(axes, axis)
+            self.input_source = "keyboard"
         self.obs, _, term, trunc, self.info = self.recorder.step(self.action)
         self.guidance = self.instructor.step(self.obs, self.info, self.action)
         self.last_guidance = self.guidance
@@ -154,6 +166,7 @@ class Trial:
             "checkpoint": int(info["checkpoint_index"]), "n_checkpoints": len(self.env.anatomy.checkpoints),
             "outcome": self.outcome, "done": self.done, "cues": self.cues,
             "target_cm": [float(v) for v in obs[6:9]], "step_ms": round(self.step_cost_ms, 2),
+            "input": self.input_source,
             "guidance": guidance_header(self.guidance, research=self.view == "research"),
         }
         if self.ghost is not None:

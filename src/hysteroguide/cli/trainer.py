@@ -24,10 +24,24 @@ def trainer(
                                             "and their assessments.")] = Path("trainer-data"),
     max_trials: Annotated[int, typer.Option(help="Trials simulated at once (each holds one core in real "
                                                  "time).")] = 2,
+    device_port: Annotated[int | None, typer.Option(
+        "--device-port", help="Also let a force-feedback device drive the scope: the haptic bridge's protocol "
+                              "(docs/haptic-bridge.md) on udp://127.0.0.1:PORT (loopback only; 0: any free "
+                              "port). While it sends poses it drives the trial, the keyboard otherwise. Default: "
+                              "off.")] = None,
+    device_max_force_n: Annotated[float, typer.Option(
+        "--device-max-force-n", help="Largest force sent to the device, N (with --device-port).")] = 12.0,
 ) -> None:
     """Serve the web trainer: prints 'hysteroguide trainer: http://127.0.0.1:PORT/?token=TOKEN' when ready."""
     from ..app.config import TrainerConfig
+    from ..devices import BridgeConfig
 
+    if device_port is not None and not 0 <= device_port <= 65535:
+        fail(f"--device-port {device_port}: must be in [0, 65535]")
+    try:
+        bridge_config = BridgeConfig(max_force_n=device_max_force_n)
+    except ValueError as exc:
+        fail(str(exc).replace("BridgeConfig.max_force_n", "--device-max-force-n"))
     params = load_params(anatomy, set_)
     for path, what in ((policy, "--policy"), (experts, "--experts")):
         if path is not None and not path.exists():
@@ -77,6 +91,17 @@ def trainer(
             fail(str(exc))
         except RuntimeError as exc:
             fail(f"meshing failed for these parameters: {exc}")
+    if device_port is not None:
+        from ..app.device import TrainerDevice
+        from ..devices import BridgeError
+
+        try:
+            resources.device = TrainerDevice(resources.anatomy, port=device_port, config=bridge_config).start()
+        except BridgeError as exc:
+            fail(f"--device-port {device_port}: {exc}")
+        console.print(f"haptic device: udp://127.0.0.1:{resources.device.port} (the bridge's protocol, "
+                      f"docs/haptic-bridge.md; force loop {bridge_config.loop_rate_hz:g} Hz, max "
+                      f"{bridge_config.max_force_n:g} N)", highlight=False)
     data.mkdir(parents=True, exist_ok=True)
 
     def ready(url: str) -> None:
@@ -88,3 +113,6 @@ def trainer(
         fail(f"--port {port}: cannot listen on {host}:{port} ({exc.strerror or exc})")
     except KeyboardInterrupt:
         pass
+    finally:
+        if resources.device is not None:
+            resources.device.close()

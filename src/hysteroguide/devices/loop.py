@@ -17,7 +17,8 @@ snapshot, at most one physics step (6.7 ms) late. No damping is rendered (a driv
 
 **Safety rules** (a device must never push on stale data): zero force when the newest pose is older than
 ``pose_timeout_s`` or the newest snapshot older than ``physics_timeout_s``, or after the physics went unstable;
-the force ramps from zero over ``engage_s`` after every (re)connection; its magnitude is clamped to
+the force ramps from zero over ``engage_s`` after every (re)connection and every new scene
+(:attr:`Snapshot.scene`: the web trainer's next trial, whose scope starts elsewhere); its magnitude is clamped to
 ``max_force_n`` (direction kept). **Robustness**: a datagram that is malformed, older than the newest pose
 (out of order), from a second address while a client is active, or beyond the token-bucket rate (a flood) is
 dropped and counted in :class:`LoopCounters`; no datagram can raise.
@@ -96,6 +97,7 @@ class Snapshot(NamedTuple):
     failed: bool  # a tissue failure fired in this run
     unstable: bool
     step_cpu_s: float = 0.0  # CPU time the physics spent in its steps so far
+    scene: int = 0  # which scene the state belongs to (the web trainer: its trial); a new one ramps the force again
 
 
 @dataclass
@@ -112,6 +114,7 @@ class LoopCounters:
     stale_physics_ticks: int = 0
     clamped_ticks: int = 0
     engagements: int = 0
+    scenes: int = 0  # new scenes under a connected hand (each ramps the force from zero again)
 
     @property
     def dropped(self) -> int:
@@ -139,6 +142,7 @@ class ForceLoop:
         self._hand_centre = (0.0, 0.0, 0.0)
         self.pose_version = 0  # +1 per accepted pose: the bridge rewrites the physics command only then
         self._engaged_at = 0.0
+        self._scene = 0
         self._tokens = float(self.config.flood_burst)
         self._tokens_at: float | None = None
         self.last_force_n = np.zeros(3)
@@ -216,6 +220,10 @@ class ForceLoop:
         if snap is None or now - snap.wall_time_s > cfg.physics_timeout_s:
             c.stale_physics_ticks += 1
             return np.zeros(3), flags | FLAG_STALE_PHYSICS
+        if snap.scene != self._scene:  # the scene was reset under the hand (a new trial): no kick, ramp again
+            self._scene = snap.scene
+            self._engaged_at = now
+            c.scenes += 1
         if self._command is None or now - self._pose_rx > cfg.pose_timeout_s:
             c.stale_pose_ticks += 1
             return np.zeros(3), flags | FLAG_STALE_POSE

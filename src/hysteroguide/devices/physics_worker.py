@@ -26,8 +26,8 @@ import numpy as np
 from .loop import Snapshot
 
 COMMAND_SIZE = 9  # engagement, valid, tip (3), axis (3), wall time
-SNAPSHOT_SIZE = 19  # seq, wall, physics time, centre (3), velocity (3), axis (3), force (3), contacts, failed,
-# unstable, the CPU time spent in steps so far
+SNAPSHOT_SIZE = 20  # seq, wall, physics time, centre (3), velocity (3), axis (3), force (3), contacts, failed,
+# unstable, the CPU time spent in steps so far, scene
 _MAX_BACKLOG_S = 0.1
 _IDLE_SLEEP_S = 0.002
 
@@ -76,14 +76,34 @@ class SharedSlot:
 
 def encode_snapshot(s: Snapshot) -> np.ndarray:
     return np.concatenate([[s.seq, s.wall_time_s, s.physics_time_s], s.centre_m, s.velocity_m_s, s.axis,
-                           s.tissue_force_n, [s.n_contacts, float(s.failed), float(s.unstable), s.step_cpu_s]])
+                           s.tissue_force_n, [s.n_contacts, float(s.failed), float(s.unstable), s.step_cpu_s,
+                                              s.scene]])
 
 
 def decode_snapshot(v: np.ndarray | None) -> Snapshot | None:
     if v is None:
         return None
     return Snapshot(int(v[0]), float(v[1]), float(v[2]), v[3:6], v[6:9], v[9:12], v[12:15], int(v[15]),
-                    bool(v[16]), bool(v[17]), float(v[18]))
+                    bool(v[16]), bool(v[17]), float(v[18]), int(v[19]))
+
+
+def sim_snapshot(sim, seq: int, *, unstable: bool = False, step_cpu_s: float = 0.0, scene: int = 0) -> Snapshot:
+    """The state of a :class:`~hysteroguide.physics.fem_sim.FemTissueSim` the force loop renders from, stamped
+    now (the bridge's physics process and the web trainer's env publish the same thing)."""
+    body = sim.body
+    return Snapshot(seq, time.monotonic(), sim.time_s, body.centre, body.v, body.axis, sim.last_force,
+                    sim.last_contact.n_active if sim.last_contact is not None else 0, sim.failure is not None,
+                    bool(unstable), step_cpu_s, scene)
+
+
+def decode_command(v: np.ndarray | None):
+    """``(engagement, hand pose or None, wall time it was written)`` of a command slot's values (None: never
+    written)."""
+    if v is None:
+        return None
+    from ..physics import ScopePose
+
+    return int(v[0]), (ScopePose.make(v[2:5], v[5:8]) if v[1] != 0.0 else None), float(v[8])
 
 
 def encode_command(engagement: int, pose, now: float) -> np.ndarray:
@@ -134,11 +154,7 @@ def _run(params, tissue: str, tissue_set: str, config, command: SharedSlot, snap
     max_turn = np.radians(config.max_command_rotation_deg_s) * sim.dt
 
     def publish() -> None:
-        body = sim.body
-        snapshot.write(encode_snapshot(Snapshot(
-            seq, time.monotonic(), sim.time_s, body.centre, body.v, body.axis, sim.last_force,
-            sim.last_contact.n_active if sim.last_contact is not None else 0, sim.failure is not None, unstable,
-            step_cpu)))
+        snapshot.write(encode_snapshot(sim_snapshot(sim, seq, unstable=unstable, step_cpu_s=step_cpu)))
 
     publish()
     next_step: float | None = None

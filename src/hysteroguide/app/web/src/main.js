@@ -10,7 +10,7 @@ const research = params.get('view') === 'research';
 
 // what the tests and benchmarks read: frames drawn, the last header, the page's cost per frame
 const stats = { framesDrawn: 0, framesReceived: 0, lastHeader: null, drawMs: [], fps: 0, state: 'loading', messages: [],
-  lastTrialEnd: null, inputSent: 0 };
+  lastTrialEnd: null, inputSent: 0, device: null };
 window.__hg = stats;
 
 let hud, worker, renderer, input;
@@ -36,9 +36,25 @@ function setStatus(text) {
   s.classList.toggle('hidden', !text);
 }
 
+// the haptic device (hysteroguide trainer --device-port): waiting / connected / driving / stale / busy / off
+function showDevice(d) {
+  const el = $('device');
+  stats.device = d || null;
+  if (!d) { el.classList.add('hidden'); return; }
+  const state = !d.alive ? 'off' : !d.connected ? 'waiting' : !d.fresh ? 'stale' : d.driving ? 'driving'
+    : d.busy ? 'busy' : 'connected';
+  el.classList.remove('hidden');
+  el.dataset.state = state;
+  el.textContent = state === 'waiting' || state === 'off' ? `device: ${state} (udp ${d.port})`
+    : `device: ${state} · ${Math.round(d.poses_s)}/s · ${d.force_n.toFixed(1)} N`;
+  el.title = `haptic device on udp://127.0.0.1:${d.port}: ${d.poses_s} poses/s in, ${d.forces_s} forces/s out, `
+    + `newest pose ${d.pose_age_ms === null ? 'none' : `${d.pose_age_ms} ms old`}, ${d.malformed} malformed `
+    + `datagrams; while it is fresh it drives the scope, the keyboard otherwise`;
+}
+
 function onText(msg) {
   stats.messages.push(msg.type);
-  if (msg.type === 'welcome') { stats.state = 'ready'; setStatus(''); }
+  if (msg.type === 'welcome') { stats.state = 'ready'; setStatus(''); showDevice(msg.device); }
   else if (msg.type === 'trial_started') {
     running = true; paused = false;
     stats.state = 'running';
@@ -72,6 +88,7 @@ function onDrawn(m) {
   $('progress-text').textContent = `${h.checkpoint} / ${h.n_checkpoints}`;
   $('progress-fill').style.width = `${(100 * h.checkpoint) / Math.max(1, h.n_checkpoints)}%`;
   $('rt').textContent = h.rt !== undefined && h.rt < 0.95 ? `slower than real time (${h.rt.toFixed(2)}×)` : '';
+  if (h.device !== undefined) showDevice(h.device);
   fpsCount += 1;
   const now = performance.now();
   if (now - fpsT0 > 1000) { stats.fps = (1000 * fpsCount) / (now - fpsT0); fpsCount = 0; fpsT0 = now; }
