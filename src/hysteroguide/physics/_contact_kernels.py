@@ -285,7 +285,7 @@ def gather_rows(cand, points, gap, close_t, edges, tris, edge_s, face_b, vertex_
 
 @njit(cache=_CACHE, fastmath=True, error_model="numpy")
 def assemble_contact(cnodes, cw, cpoint, ct, cgap, centre, axis, radius, local, C, v_nodes, v_scope, w_scope,
-                     inv_mass, inv_inertia, dt, slot):
+                     inv_mass, inv_inertia, dt, slot, wbuf):
     """Rows of the contact problem u = W lam + b for the candidate features (from :func:`gather_rows`).
 
     Per candidate: frame rows (normal out of the scope, shaft tangent, circumferential tangent), the lever of
@@ -293,7 +293,9 @@ def assemble_contact(cnodes, cw, cpoint, ct, cgap, centre, axis, radius, local, 
     unconstrained step, the normal row also carrying gap/dt. W = dt (G A^-1 G^T + G_s M_s^-1 G_s^T) with A^-1
     read from the precomputed compliance rows C = A^-1[contact DOFs, all DOFs] (3nc x 3N; ``local`` maps a node to
     its block of rows; A^-1 is symmetric, so C[local j, node i] is the (i, j) block). ``slot``
-    is a scratch array (N,) of -1, restored on return.
+    is a scratch array (N,) of -1, restored on return. W is a view of ``wbuf`` (at least (3k)^2 floats; kept
+    by the caller across steps: a fresh 30 MB W per step of a ram cost more in page faults than its arithmetic),
+    valid until the next call.
     """
     k = cnodes.shape[0]
     frames = np.empty((k, 3, 3))
@@ -372,51 +374,82 @@ def assemble_contact(cnodes, cw, cpoint, ct, cgap, centre, axis, radius, local, 
                 Cs[dst, 3 * q] = C[src, cb]
                 Cs[dst, 3 * q + 1] = C[src, cb + 1]
                 Cs[dst, 3 * q + 2] = C[src, cb + 2]
-    T = np.zeros((3 * k, m3))
-    P = np.empty((3, m3))
+    # per candidate: its non-zero (node block, weight) pairs, and q = lever x e for each frame row (the scope's
+    # rotational row); then block row by block row (issue 16: T = G A^-1 is never stored, so a sustained ram with
+    # ~500 candidates runs in cache): P = sum_m w_m Csub[node_m block, :] (3 x 3ns), Ti = frames_i P, and for
+    # every j >= i the 3 x 3 block G3 = sum_m w_jm Ti[:, node_jm block] . frames_j^T + the scope's term
+    cnt = np.zeros(k, dtype=np.int64)
+    sl = np.empty((k, 12), dtype=np.int64)
+    wt = np.empty((k, 12))
+    q = np.empty((k, 3, 3))
     for i in range(k):
-        P[:, :] = 0.0
+        c = 0
         for m in range(12):
             w = cw[i, m]
-            if w == 0.0:
-                continue
-            sb = 3 * slot[cnodes[i, m]]
-            for a in range(3):
-                for c in range(m3):
-                    P[a, c] += w * Cs[sb + a, c]
+            if w != 0.0:
+                sl[i, c] = 3 * slot[cnodes[i, m]]
+                wt[i, c] = w
+                c += 1
+        cnt[i] = c
+        rx, ry, rz = levers[i, 0], levers[i, 1], levers[i, 2]
         for a in range(3):
-            row = 3 * i + a
-            e0, e1, e2 = frames[i, a, 0], frames[i, a, 1], frames[i, a, 2]
-            for c in range(m3):
-                T[row, c] = e0 * P[0, c] + e1 * P[1, c] + e2 * P[2, c]
-    W = np.empty((3 * k, 3 * k))
+            ex, ey, ez = frames[i, a, 0], frames[i, a, 1], frames[i, a, 2]
+            q[i, a, 0], q[i, a, 1], q[i, a, 2] = ry * ez - rz * ey, rz * ex - rx * ez, rx * ey - ry * ex
+    n3 = 3 * k
+    # the scope's term dt (e_r . e_c / m + q_r . q_c / J) for every pair of rows, as one rank-6 product (BLAS)
+    Js = np.empty((n3, 6))
+    sm, sj = np.sqrt(dt * inv_mass), np.sqrt(dt * inv_inertia)
     for i in range(k):
         for a in range(3):
-            row = 3 * i + a
-            ex, ey, ez = frames[i, a, 0], frames[i, a, 1], frames[i, a, 2]
-            rx, ry, rz = levers[i, 0], levers[i, 1], levers[i, 2]
-            qx, qy, qz = ry * ez - rz * ey, rz * ex - rx * ez, rx * ey - ry * ex
-            for j in range(i, k):
-                # the tissue displacement of candidate j's surface point under row's unit multiplier
-                gx = gy = gz = 0.0
-                for m in range(12):
-                    w = cw[j, m]
-                    if w == 0.0:
-                        continue
-                    s3 = 3 * slot[cnodes[j, m]]
-                    gx += w * T[row, s3]
-                    gy += w * T[row, s3 + 1]
-                    gz += w * T[row, s3 + 2]
-                sx, sy, sz = levers[j, 0], levers[j, 1], levers[j, 2]
-                for bb in range(3):
-                    col = 3 * j + bb
-                    fx, fy, fz = frames[j, bb, 0], frames[j, bb, 1], frames[j, bb, 2]
-                    # scope rows are -e and -(r x e): their product adds with a plus sign
-                    px, py, pz = sy * fz - sz * fy, sz * fx - sx * fz, sx * fy - sy * fx
-                    acc = fx * gx + fy * gy + fz * gz
-                    acc += inv_mass * (ex * fx + ey * fy + ez * fz) + inv_inertia * (qx * px + qy * py + qz * pz)
-                    W[row, col] = dt * acc
-                    W[col, row] = dt * acc
+            r = 3 * i + a
+            for d in range(3):
+                Js[r, d] = sm * frames[i, a, d]
+                Js[r, 3 + d] = sj * q[i, a, d]
+    W = wbuf[:n3 * n3].reshape((n3, n3))
+    np.dot(Js, Js.T, W)
+    P = np.empty((3, m3))
+    Ti = np.empty((3, m3))
+    for i in range(k):
+        P[:, :] = 0.0
+        for c in range(cnt[i]):
+            w = wt[i, c]
+            sb = sl[i, c]
+            for a in range(3):
+                for col in range(m3):
+                    P[a, col] += w * Cs[sb + a, col]
+        for a in range(3):
+            e0, e1, e2 = frames[i, a, 0], frames[i, a, 1], frames[i, a, 2]
+            for col in range(m3):
+                Ti[a, col] = dt * (e0 * P[0, col] + e1 * P[1, col] + e2 * P[2, col])
+        r0, r1, r2 = 3 * i, 3 * i + 1, 3 * i + 2
+        for j in range(i, k):
+            # the tissue displacement of candidate j's surface point under each of i's unit multipliers
+            g00 = g01 = g02 = g10 = g11 = g12 = g20 = g21 = g22 = 0.0
+            for c in range(cnt[j]):
+                w = wt[j, c]
+                s3 = sl[j, c]
+                g00 += w * Ti[0, s3]
+                g01 += w * Ti[0, s3 + 1]
+                g02 += w * Ti[0, s3 + 2]
+                g10 += w * Ti[1, s3]
+                g11 += w * Ti[1, s3 + 1]
+                g12 += w * Ti[1, s3 + 2]
+                g20 += w * Ti[2, s3]
+                g21 += w * Ti[2, s3 + 1]
+                g22 += w * Ti[2, s3 + 2]
+            for bb in range(3):
+                fx, fy, fz = frames[j, bb, 0], frames[j, bb, 1], frames[j, bb, 2]
+                col = 3 * j + bb
+                W[r0, col] += fx * g00 + fy * g01 + fz * g02
+                W[r1, col] += fx * g10 + fy * g11 + fz * g12
+                W[r2, col] += fx * g20 + fy * g21 + fz * g22
+    tile = 8  # the lower off-diagonal blocks from the upper, in tiles small enough for the TLB
+    for t0 in range(0, n3, tile):
+        for u0 in range(0, t0 + 1, tile):
+            for r in range(t0, min(t0 + tile, n3)):
+                lim = min(min(u0 + tile, r), 3 * (r // 3))  # below the row's own candidate block
+                for c in range(u0, lim):
+                    W[r, c] = W[c, r]
     for s in range(ns):
         slot[nodes[s]] = -1
     return frames, levers, W, b

@@ -34,6 +34,7 @@ DETECTION_CULL_M = 5e-3  # features farther than this beyond their vertices' rea
 TIP_CONE_COS = 0.5  # tip force: rows on the tip hemisphere within 60° of the axis (design §5e) [E]
 FRICTION_REFERENCE_SPEED_M_S = 5e-3  # v_ref of the optional mu(v) (tissue-viscoelasticity.md §4.2) [E]
 FRICTION_SPEED_CLIP = (0.5, 2.0)  # mu(v) stays within [0.5, 2] mu_ref (tissue-viscoelasticity.md §4.2) [E]
+WBUF_KEEP = 4 * 1024 * 1024  # floats (32 MB) of Delassus storage kept however few the rows [E]
 PGS_MAX_SWEEPS = 50
 PGS_TOLERANCE = 1e-4  # relative change of the multipliers: forces to ~1e-4 N (1e-5 with 150 sweeps gave
 # the same cohort medians to 4 digits and was 15 % slower)
@@ -128,6 +129,7 @@ class ScopeContact:
         self._warm = np.zeros((nf, 3))
         self._warm_ids = np.zeros(0, dtype=np.int64)
         self._slot = np.full(len(fem.rest), -1, dtype=np.int64)
+        self._wbuf = np.empty((3 * 128) ** 2)  # W's storage (1.2 MB: 128 candidates; grows in a ram)
         self.state = self._detect(fem.x, fem.v, np.zeros(3), np.array([1.0, 0.0, 0.0]))
         self._trial = self.state
 
@@ -235,9 +237,14 @@ class ScopeContact:
         s = self.surface
         nodes, w, pt, ct, cg = ck.gather_rows(cand, st.points, st.gap, st.close_t, s.edges, s.triangles,
                                               st.edge_s, st.face_b, self.vertex_nodes, self.weights)
+        need = (3 * len(cand)) ** 2
+        if len(self._wbuf) < need:  # the Delassus operator's storage, grown as needed and kept (see the kernel)
+            self._wbuf = np.empty(max(need, 2 * len(self._wbuf)))
+        elif len(self._wbuf) > WBUF_KEEP and need * 16 < len(self._wbuf):  # a ram's 100 MB is not kept after it
+            self._wbuf = np.empty(max(2 * need, WBUF_KEEP))
         frames, levers, W, b = ck.assemble_contact(
             nodes, w, pt, ct, cg, centre, axis, self.scope.radius_m, self._local, self.compliance, v_nodes,
-            v_scope, w_scope, 1.0 / mass_eff, 1.0 / inertia_eff, self.fem.dt, self._slot)
+            v_scope, w_scope, 1.0 / mass_eff, 1.0 / inertia_eff, self.fem.dt, self._slot, self._wbuf)
         sweeps = ck.pgs_friction(W, b, mu, lam, self.pgs_max_sweeps, self.pgs_tolerance)
         return ContactSolution(cand, nodes, w, ct, frames, levers, lam.reshape(len(cand), 3), sweeps)
 
