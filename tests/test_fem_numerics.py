@@ -68,7 +68,7 @@ def test_rigid_rotation_produces_no_elastic_force(cube):
     lame = element_lame(20e3, 0.45, vol)
     R = Rotation.from_rotvec([0.4, -0.9, 0.7]).as_matrix()  # ~69 degrees
     x = nodes @ R.T + np.array([0.3, 0.1, -0.2])
-    f = corotational_force(x, tets, Dm_inv, lame)
+    f = corotational_force(x, nodes, tets, Dm_inv, lame)
     scale = np.abs(K_e).max() * 1e-3  # force of a 1 mm-per-metre strain
     assert np.abs(f).max() < 1e-7 * scale
     # whereas the linear (un-rotated) model would report a large spurious force
@@ -83,13 +83,13 @@ def test_corotational_force_is_rotation_equivariant(cube):
     rng = np.random.default_rng(3)
     x = nodes + rng.normal(scale=0.01, size=nodes.shape)
     R = Rotation.from_rotvec([1.1, 0.2, -0.5]).as_matrix()
-    f = corotational_force(x, tets, Dm_inv, lame)
-    f_rot = corotational_force(x @ R.T, tets, Dm_inv, lame)
+    f = corotational_force(x, nodes, tets, Dm_inv, lame)
+    f_rot = corotational_force(x @ R.T, nodes, tets, Dm_inv, lame)
     np.testing.assert_allclose(f_rot, f @ R.T, atol=1e-5 * np.abs(f).max())  # rotations converge to ~1e-7 rad
     # small deformation (~0.7 % strain): co-rotational force equals the linear one to first order
     K = assemble_stiffness(K_e, tets, len(nodes))
     x_small = nodes + rng.normal(scale=0.002, size=nodes.shape)
-    f_small = corotational_force(x_small, tets, Dm_inv, lame)
+    f_small = corotational_force(x_small, nodes, tets, Dm_inv, lame)
     f_lin = -(K @ (x_small - nodes).ravel()).reshape(-1, 3)
     assert np.abs(f_small - f_lin).max() < 0.02 * np.abs(f_lin).max()
 
@@ -106,7 +106,7 @@ def test_stress_form_of_the_force_equals_the_element_stiffness_product(cube):
     x = (nodes + rng.normal(scale=0.03, size=nodes.shape)) @ R0.T  # ~10 % strain, a 75 degree rotation
     quats = np.zeros((len(tets), 4))
     quats[:, 0] = 1.0
-    f = corotational_force(x, tets, Dm_inv, lame, quats)
+    f = corotational_force(x, nodes, tets, Dm_inv, lame, quats)
     R = Rotation.from_quat(quats[:, [1, 2, 3, 0]]).as_matrix()  # the rotations the pass converged to
     loc = np.einsum("eji,eaj->eai", R, x[tets]) - nodes[tets]  # R_e^T x_a - X_a
     fl = np.einsum("eij,ej->ei", K_e, loc.reshape(-1, 12)).reshape(-1, 4, 3)

@@ -104,35 +104,44 @@ def element_lame(young, nu, vol):
 
 
 @njit(cache=_CACHE, fastmath=True, inline="always")
-def _corotated_strain(e, x, tets, Dm_inv, quats, R, eps, max_iter):
+def _corotated_strain(e, x, rest, tets, Dm_inv, quats, R, eps, max_iter):
     """R_e (warm-started polar rotation of F = Ds Dm^-1, into R) and the small strain of the element in its
     unrotated frame, eps = sym(R^T F) - I, as (xx, yy, zz, yz, xz, xy) (tensor components, not engineering
     shears).
 
     For linear tetrahedra the unrotated displacement u_a = R^T x_a - X_a has the gradient sum_a u_a g_a^T =
-    R^T F - I (sum_a X_a g_a^T = I), so this is the strain of R_e^T x_e - X_e without forming it."""
+    R^T F - I (sum_a X_a g_a^T = I), so this is the strain of R_e^T x_e - X_e without forming it. F = I + H with
+    H the gradient of the displacement x - X: an element at rest gets exactly R = I and eps = 0 (no force from
+    the rounding of Ds Dm^-1), and small strains keep their digits."""
     n0, n1, n2, n3 = tets[e, 0], tets[e, 1], tets[e, 2], tets[e, 3]
-    ax, ay, az = x[n1, 0] - x[n0, 0], x[n1, 1] - x[n0, 1], x[n1, 2] - x[n0, 2]
-    bx, by, bz = x[n2, 0] - x[n0, 0], x[n2, 1] - x[n0, 1], x[n2, 2] - x[n0, 2]
-    cx, cy, cz = x[n3, 0] - x[n0, 0], x[n3, 1] - x[n0, 1], x[n3, 2] - x[n0, 2]
+    u0x, u0y, u0z = x[n0, 0] - rest[n0, 0], x[n0, 1] - rest[n0, 1], x[n0, 2] - rest[n0, 2]
+    ax = x[n1, 0] - rest[n1, 0] - u0x
+    ay = x[n1, 1] - rest[n1, 1] - u0y
+    az = x[n1, 2] - rest[n1, 2] - u0z
+    bx = x[n2, 0] - rest[n2, 0] - u0x
+    by = x[n2, 1] - rest[n2, 1] - u0y
+    bz = x[n2, 2] - rest[n2, 2] - u0z
+    cx = x[n3, 0] - rest[n3, 0] - u0x
+    cy = x[n3, 1] - rest[n3, 1] - u0y
+    cz = x[n3, 2] - rest[n3, 2] - u0z
     d00, d01, d02 = Dm_inv[e, 0, 0], Dm_inv[e, 0, 1], Dm_inv[e, 0, 2]
     d10, d11, d12 = Dm_inv[e, 1, 0], Dm_inv[e, 1, 1], Dm_inv[e, 1, 2]
     d20, d21, d22 = Dm_inv[e, 2, 0], Dm_inv[e, 2, 1], Dm_inv[e, 2, 2]
-    f00, f01, f02 = ax * d00 + bx * d10 + cx * d20, ax * d01 + bx * d11 + cx * d21, ax * d02 + bx * d12 + cx * d22
-    f10, f11, f12 = ay * d00 + by * d10 + cy * d20, ay * d01 + by * d11 + cy * d21, ay * d02 + by * d12 + cy * d22
-    f20, f21, f22 = az * d00 + bz * d10 + cz * d20, az * d01 + bz * d11 + cz * d21, az * d02 + bz * d12 + cz * d22
-    r00, r01, r02, r10, r11, r12, r20, r21, r22 = _polar_rotation(quats, e, f00, f01, f02, f10, f11, f12, f20,
-                                                                  f21, f22, max_iter)
+    h00, h01, h02 = ax * d00 + bx * d10 + cx * d20, ax * d01 + bx * d11 + cx * d21, ax * d02 + bx * d12 + cx * d22
+    h10, h11, h12 = ay * d00 + by * d10 + cy * d20, ay * d01 + by * d11 + cy * d21, ay * d02 + by * d12 + cy * d22
+    h20, h21, h22 = az * d00 + bz * d10 + cz * d20, az * d01 + bz * d11 + cz * d21, az * d02 + bz * d12 + cz * d22
+    r00, r01, r02, r10, r11, r12, r20, r21, r22 = _polar_rotation(
+        quats, e, 1.0 + h00, h01, h02, h10, 1.0 + h11, h12, h20, h21, 1.0 + h22, max_iter)
     R[0, 0], R[0, 1], R[0, 2] = r00, r01, r02
     R[1, 0], R[1, 1], R[1, 2] = r10, r11, r12
     R[2, 0], R[2, 1], R[2, 2] = r20, r21, r22
-    # G = R^T F: only its symmetric part is needed
-    eps[0] = r00 * f00 + r10 * f10 + r20 * f20 - 1.0
-    eps[1] = r01 * f01 + r11 * f11 + r21 * f21 - 1.0
-    eps[2] = r02 * f02 + r12 * f12 + r22 * f22 - 1.0
-    eps[3] = 0.5 * ((r01 * f02 + r11 * f12 + r21 * f22) + (r02 * f01 + r12 * f11 + r22 * f21))
-    eps[4] = 0.5 * ((r00 * f02 + r10 * f12 + r20 * f22) + (r02 * f00 + r12 * f10 + r22 * f20))
-    eps[5] = 0.5 * ((r00 * f01 + r10 * f11 + r20 * f21) + (r01 * f00 + r11 * f10 + r21 * f20))
+    # sym(R^T F) - I = sym(R^T H) + sym(R^T) - I
+    eps[0] = r00 * h00 + r10 * h10 + r20 * h20 + (r00 - 1.0)
+    eps[1] = r01 * h01 + r11 * h11 + r21 * h21 + (r11 - 1.0)
+    eps[2] = r02 * h02 + r12 * h12 + r22 * h22 + (r22 - 1.0)
+    eps[3] = 0.5 * ((r01 * h02 + r11 * h12 + r21 * h22) + (r02 * h01 + r12 * h11 + r22 * h21) + (r12 + r21))
+    eps[4] = 0.5 * ((r00 * h02 + r10 * h12 + r20 * h22) + (r02 * h00 + r12 * h10 + r22 * h20) + (r02 + r20))
+    eps[5] = 0.5 * ((r00 * h01 + r10 * h11 + r20 * h21) + (r01 * h00 + r11 * h10 + r21 * h20) + (r01 + r10))
 
 
 @njit(cache=_CACHE, fastmath=True, inline="always")
@@ -177,7 +186,7 @@ def _scatter_stress(e, tets, Dm_inv, lame, R, eps, out):
 
 
 @njit(cache=_CACHE, fastmath=True)
-def corotational_forces(x, tets, Dm_inv, lame, quats, out, max_iter):
+def corotational_forces(x, rest, tets, Dm_inv, lame, quats, out, max_iter):
     """out = sum_e -R_e K_e (R_e^T x_e - X_e), from each element's corotated strain and stress (issue 16: the
     12 x 12 K_e product read 1.2 kB per element; this reads 11 numbers of material and shape); updates the
     per-element rotation quaternions (warm start).
@@ -189,12 +198,12 @@ def corotational_forces(x, tets, Dm_inv, lame, quats, out, max_iter):
     R = np.empty((3, 3))
     eps = np.empty(6)
     for e in range(tets.shape[0]):
-        _corotated_strain(e, x, tets, Dm_inv, quats, R, eps, max_iter)
+        _corotated_strain(e, x, rest, tets, Dm_inv, quats, R, eps, max_iter)
         _scatter_stress(e, tets, Dm_inv, lame, R, eps, out)
 
 
 @njit(cache=_CACHE, fastmath=True)
-def viscoelastic_forces(x, tets, Dm_inv, lame, quats, out, max_iter, hist, eps_prev, decay, gain, g_inf, update,
+def viscoelastic_forces(x, rest, tets, Dm_inv, lame, quats, out, max_iter, hist, eps_prev, decay, gain, g_inf, update,
                         predict):
     """Generalized-Maxwell co-rotational forces (physics/tissue.py): ``lame`` holds the instantaneous (E0)
     moduli.
@@ -213,7 +222,7 @@ def viscoelastic_forces(x, tets, Dm_inv, lame, quats, out, max_iter, hist, eps_p
     eff = np.empty(6)
     nb = decay.shape[0]
     for e in range(tets.shape[0]):
-        _corotated_strain(e, x, tets, Dm_inv, quats, R, eps, max_iter)
+        _corotated_strain(e, x, rest, tets, Dm_inv, quats, R, eps, max_iter)
         for j in range(6):
             eff[j] = g_inf * eps[j]
         for b in range(nb):

@@ -52,7 +52,7 @@ def element_lame(young_pa: np.ndarray | float, nu: float, volumes: np.ndarray) -
     return kern.element_lame(young, float(nu), volumes)
 
 
-def corotational_force(x: np.ndarray, tets: np.ndarray, Dm_inv: np.ndarray, lame: np.ndarray,
+def corotational_force(x: np.ndarray, rest: np.ndarray, tets: np.ndarray, Dm_inv: np.ndarray, lame: np.ndarray,
                        quats: np.ndarray | None = None, max_iter: int = 60) -> np.ndarray:
     """Co-rotational elastic nodal forces at positions x (N, 3): sum_e -R_e K_e (R_e^T x_e - X_e)."""
     tets = np.ascontiguousarray(tets, dtype=np.int64)
@@ -60,7 +60,8 @@ def corotational_force(x: np.ndarray, tets: np.ndarray, Dm_inv: np.ndarray, lame
         quats = np.zeros((len(tets), 4))
         quats[:, 0] = 1.0
     out = np.zeros((len(x), 3))
-    kern.corotational_forces(np.ascontiguousarray(x, dtype=np.float64), tets, Dm_inv, lame, quats, out, max_iter)
+    kern.corotational_forces(np.ascontiguousarray(x, dtype=np.float64), np.ascontiguousarray(rest, dtype=np.float64),
+                             tets, Dm_inv, lame, quats, out, max_iter)
     return out
 
 
@@ -146,11 +147,11 @@ class CorotationalFEM:
             update = stepping and self._new_level
             if update:
                 self._new_level = False
-            kern.viscoelastic_forces(x, self.tets, self.Dm_inv, self.lame, self.quats, self._f, iters,
+            kern.viscoelastic_forces(x, self.rest, self.tets, self.Dm_inv, self.lame, self.quats, self._f, iters,
                                      self.history, self._eps_prev, self._decay, self._gain,
                                      self.tissue.series.g_inf, update, stepping)
             return self._with_supports(x, update, stepping)
-        kern.corotational_forces(x, self.tets, self.Dm_inv, self.lame, self.quats, self._f, iters)
+        kern.corotational_forces(x, self.rest, self.tets, self.Dm_inv, self.lame, self.quats, self._f, iters)
         return self._with_supports(x, False, False)
 
     def _with_supports(self, x: np.ndarray, update: bool, predict: bool) -> np.ndarray:
@@ -168,7 +169,7 @@ class CorotationalFEM:
         self.x = np.ascontiguousarray(x, dtype=np.float64)
         if not self.tissue.viscoelastic:
             return self.elastic_forces(self.x, converge=True)
-        kern.viscoelastic_forces(self.x, self.tets, self.Dm_inv, self.lame, self.quats, self._f, max_iter,
+        kern.viscoelastic_forces(self.x, self.rest, self.tets, self.Dm_inv, self.lame, self.quats, self._f, max_iter,
                                  self.history, self._eps_prev, self._decay, self._gain, self.tissue.series.g_inf,
                                  True, False)
         return self._with_supports(self.x, True, False)
