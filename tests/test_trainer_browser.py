@@ -164,3 +164,67 @@ def test_the_page_without_the_token_is_refused(server, browser):
     resp = pg.goto(url.split("?")[0])
     assert resp.status == 401
     ctx.close()
+
+
+@pytest.fixture(scope="module")
+def device_server(small_anatomy, small_demos, tmp_path_factory):
+    """The trainer with a haptic device endpoint (``--device-port``) on a free 127.0.0.1 port."""
+    from hysteroguide.app import Resources, TrainerConfig, create_app
+    from hysteroguide.app.device import TrainerDevice
+    from hysteroguide.app.serve import _Server
+    from hysteroguide.envs.config import EnvConfig
+    from hysteroguide.envs.scripted import CentrelinePolicy
+    from hysteroguide.instructor import ExpertCohort
+
+    device = TrainerDevice(small_anatomy, port=0).start()
+    config = TrainerConfig(data_dir=tmp_path_factory.mktemp("browser-device-data"), token=TOKEN, port=0)
+    res = Resources(anatomy=small_anatomy, policy=CentrelinePolicy(small_anatomy),
+                    cohort=ExpertCohort.from_demos(small_demos[0]), config=config,
+                    env_config=EnvConfig(max_episode_time_s=20.0), device=device)
+    urls: list[str] = []
+    srv = _Server(create_app(res), config, urls.append)
+    thread = threading.Thread(target=srv.run, daemon=True)
+    thread.start()
+    t0 = time.monotonic()
+    while not urls and time.monotonic() - t0 < 30:
+        time.sleep(0.05)
+    assert urls, "the server did not start"
+    yield device, urls[0]
+    srv.server.should_exit = True
+    thread.join(timeout=10)
+    device.close()
+
+
+def test_the_bar_shows_the_haptic_device(device_server, page):
+    import socket
+
+    from hysteroguide.devices.protocol import encode_pose
+
+    device, url = device_server
+    page.goto(url)
+    page.wait_for_function("window.__hg && window.__hg.state === 'ready'", timeout=60_000)
+    assert page.is_visible("#device") and page.get_attribute("#device", "data-state") == "waiting"
+    assert str(device.port) in page.inner_text("#device")
+    stop = threading.Event()
+
+    def hand() -> None:  # a still hand at home, 500 poses/s
+        with socket.socket(socket.AF_INET, socket.SOCK_DGRAM) as s:
+            seq = 0
+            while not stop.is_set():
+                s.sendto(encode_pose(seq, time.monotonic(), (0.0, 0.0, 0.0), (1, 0, 0, 0)), device.endpoint.address)
+                seq += 1
+                time.sleep(0.002)
+
+    sender = threading.Thread(target=hand, daemon=True)
+    sender.start()
+    try:
+        page.click("#btn-go")
+        page.wait_for_function("window.__hg.device && window.__hg.device.driving", timeout=60_000)
+        assert page.get_attribute("#device", "data-state") == "driving"
+        assert "driving" in page.inner_text("#device")
+        assert page.evaluate("window.__hg.lastHeader.input") == "device"
+    finally:
+        stop.set()
+        sender.join(timeout=5)
+    page.wait_for_function("window.__hg.device && !window.__hg.device.fresh", timeout=30_000)  # stale: keys drive
+    assert page.get_attribute("#device", "data-state") in ("stale", "waiting")

@@ -22,7 +22,12 @@ from hysteroguide.app import Resources, TrainerConfig, create_app  # noqa: E402
 from hysteroguide.app.device import TrainerDevice, commanded_pose, device_action  # noqa: E402
 from hysteroguide.app.protocol import decode_frame  # noqa: E402
 from hysteroguide.devices import BridgeConfig, BridgeError  # noqa: E402
-from hysteroguide.devices.protocol import FLAG_CONTACT, FLAG_STALE_PHYSICS, FLAG_STALE_POSE  # noqa: E402
+from hysteroguide.devices.protocol import (  # noqa: E402
+    FLAG_CLAMPED,
+    FLAG_CONTACT,
+    FLAG_STALE_PHYSICS,
+    FLAG_STALE_POSE,
+)
 from hysteroguide.envs.config import EnvConfig  # noqa: E402
 from hysteroguide.physics import ScopePose  # noqa: E402
 
@@ -131,6 +136,30 @@ def test_trainer_cli_bad_device_options_exit_2(args, message, tmp_path):
     assert not (tmp_path / "d").exists()
 
 
+def test_a_new_trial_ramps_the_force_again(small_anatomy):
+    from hysteroguide.devices import DeviceMapping, ForceLoop, Snapshot
+    from hysteroguide.devices.protocol import FLAG_ENGAGING, encode_pose
+
+    loop = ForceLoop(DeviceMapping.for_anatomy(small_anatomy), config=BridgeConfig(engage_s=0.5))
+    for k in range(1200):  # the hand, still, every 1 ms from t = 1 s
+        loop.on_datagram(encode_pose(k, 1.0 + k * 1e-3, (0.0, 0.0, 0.0), (1, 0, 0, 0)), ("127.0.0.1", 40000),
+                         1.0 + k * 1e-3)
+    cmd = loop.command(2.0)
+    tool = cmd.tip_position - loop.scope.radius_m * cmd.axis + loop.mapping.frame[:, 0] * 1e-3
+
+    def force(t, scene):
+        snap = Snapshot(1, t, 1.0, tool, np.zeros(3), cmd.axis, np.zeros(3), 1, False, False, 0.0, scene)
+        return loop.force(t, snap)
+
+    f0, flags0 = force(1.6, 1)  # the first trial's first snapshot: the ramp (re)starts
+    f1, flags1 = force(2.15, 1)
+    f2, flags2 = force(2.16, 2)  # the next trial: a new scene under the same hand
+    f3, _ = force(2.185, 2)
+    assert not f0.any() and flags0 & FLAG_ENGAGING and not flags1 & FLAG_ENGAGING
+    assert f1[0] == pytest.approx(2.0) and not f2.any() and flags2 & FLAG_ENGAGING  # 2000 N/m x 1 mm
+    assert f3[0] == pytest.approx(0.05 * f1[0]) and loop.counters.scenes == 2
+
+
 # --- loopback only ----------------------------------------------------------------------------------------------
 def test_the_device_endpoint_listens_on_loopback_only(device):
     assert device.endpoint.host == "127.0.0.1" and device.port > 0
@@ -168,7 +197,7 @@ def test_without_a_device_the_keyboard_drives_as_before(client, device):
 def _device_main(mapping, poses, address, duration_s, ready, results) -> None:
     from hysteroguide.devices.simulated import SimulatedDevice
 
-    dev = SimulatedDevice(mapping, motion=None)
+    dev = SimulatedDevice(mapping, motion=None, hand_stiffness_n_m=None)  # a rigid replay: the force as rendered
     ready.put(time.monotonic())
     results.put(dev.run(address, duration_s + 0.5, stop_sending_after_s=duration_s, poses=poses))
 
@@ -237,7 +266,7 @@ def test_a_device_drives_the_trial_and_feels_the_force(client, resources, device
     latency_ms = 1e3 * (rec.received_s[sending] - rec.echo_s[sending])
     st["latency_p95_ms"] = float(np.percentile(latency_ms, 95))
     assert np.all(np.diff(rec.seq) > 0) and st["dropped"] == 0
-    assert st["rate_hz"] > 500, st  # 1000 Hz on an idle machine; this one is shared
+    assert st["rate_hz"] > 400, st  # 1000 Hz on an idle machine; 600-930 here, shared with other work
     mags = np.linalg.norm(rec.force_n, axis=1)
     live = (rec.flags & (FLAG_STALE_POSE | FLAG_STALE_PHYSICS)) == 0
     contact = live & ((rec.flags & FLAG_CONTACT) != 0)
@@ -254,5 +283,8 @@ def test_a_device_drives_the_trial_and_feels_the_force(client, resources, device
     print(f"\ndevice: {st['poses_sent']} poses sent, {status['accepted']} accepted; {st['forces_received']} "
           f"forces at {st['rate_hz']:.0f}/s, p99 jitter "
           f"{st['jitter_p99_ms']:.2f} ms, pose->force p95 {st['latency_p95_ms']:.2f} ms, "
-          f"peak {st['peak_force_N']:.2f} N; trial: {len(driven)} "
+          f"peak {st['peak_force_N']:.2f} N, clamped {np.mean((rec.flags[live] & FLAG_CLAMPED) != 0):.0%} of live "
+          f"packets (median force {np.round(np.median(rec.force_n[live], axis=0), 2).tolist()} N, device frame; "
+          f"tissue force on the scope, page: max {max(h['force_n'] for h in headers):.2f} N); "
+          f"trial at {headers[driven[-1]]['rt']:.2f}x real time: {len(driven)} "
           f"device frames, scope +{gain * 1e3:.1f} mm for hand +{hand_gain * 1e3:.1f} mm; session {session[0]}")
