@@ -92,12 +92,17 @@ class DeviceRecord:
 
 HAND_STIFFNESS_N_M = 400.0  # a relaxed grasp yields to the rendered force: human hand/arm endpoint stiffness is
 # of the order of 10^2-10^3 N/m (Hajian & Howe 1997; Mussa-Ivaldi, Hogan & Bizzi 1985) [S, order of magnitude]
+HAND_TIME_CONSTANT_S = 0.02  # ...and it yields through its own dynamics, not within one 1 ms tick [E]: setting
+# x = x_intended + F / k on every packet made a loop of gain k_coupling / k_hand = 5 one tick late, which
+# oscillated to the clamp whenever the force was non-zero (93-95 % of packets clamped); a first-order lag of
+# tau is stable for tau > 6 ticks / 3 (|1 - 6 dt/tau| < 1) and reaches the same equilibrium (the two springs in
+# series)
 
 
 class SimulatedDevice:
     """A hand replaying ``motion``; with ``hand_stiffness_n_m`` (default) the hand yields to the force it feels,
-    ``x = x_intended + F / k`` (a person pushing into a wall is pushed back; a rigid replay would ram on, which no
-    hand does); ``None`` replays the motion rigidly."""
+    towards ``x = x_intended + F / k`` with the time constant ``HAND_TIME_CONSTANT_S`` (a person pushing into a
+    wall is pushed back; a rigid replay would ram on, which no hand does); ``None`` replays the motion rigidly."""
 
     def __init__(self, mapping: DeviceMapping, motion: Motion, *, rate_hz: float = 1000.0,
                  hand_stiffness_n_m: float | None = HAND_STIFFNESS_N_M) -> None:
@@ -129,6 +134,7 @@ class SimulatedDevice:
         t_end = t0 + duration_s + listen_after_s
         next_send, seq = t0, 0
         give = np.zeros(3)  # the hand's displacement by the force it feels (device frame)
+        alpha = min(1.0, period / HAND_TIME_CONSTANT_S)  # per force packet (one a period)
         try:
             while True:
                 now = time.monotonic()
@@ -165,7 +171,7 @@ class SimulatedDevice:
                         continue
                     rows.append((t_rx, f.seq, f.ack_seq, f.t_device_s, *f.force_n, f.flags, f.physics_time_s))
                     if self.hand_stiffness_n_m:
-                        give = np.asarray(f.force_n) / self.hand_stiffness_n_m
+                        give += alpha * (np.asarray(f.force_n) / self.hand_stiffness_n_m - give)
         finally:
             sock.close()
         cpu = (time.process_time() - cpu0) / max(time.monotonic() - t0, 1e-9)
