@@ -165,6 +165,17 @@ class ForceServer:
         }
 
 
+def stop_process(stop: Any, proc: Any) -> None:
+    """Set ``stop`` and wait for ``proc`` (5 s, then terminate it); returns None, the process slot's new value."""
+    stop.set()
+    if proc is not None:
+        proc.join(timeout=5.0)
+        if proc.is_alive():
+            proc.terminate()
+            proc.join(timeout=2.0)
+    return None
+
+
 def bind_udp(host: str, port: int) -> socket.socket:
     """A non-blocking UDP socket bound to ``host:port``; :class:`BridgeError` naming the address if it cannot."""
     sock = socket.socket(socket.AF_INET, socket.SOCK_DGRAM)
@@ -232,13 +243,7 @@ class HapticBridge:
         raise BridgeError(f"the physics process failed: {message}")
 
     def close(self) -> None:
-        self._stop.set()
-        if self._proc is not None:
-            self._proc.join(timeout=5.0)
-            if self._proc.is_alive():
-                self._proc.terminate()
-                self._proc.join(timeout=2.0)
-            self._proc = None
+        self._proc = stop_process(self._stop, self._proc)
         if self.sock is not None:
             self.sock.close()
             self.sock = None

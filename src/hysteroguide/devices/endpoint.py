@@ -30,7 +30,7 @@ from typing import Any, NamedTuple
 import numpy as np
 
 from ..physics import ScopeParams, ScopePose
-from .bridge import BridgeError, ForceServer, bind_udp
+from .bridge import BridgeError, ForceServer, bind_udp, stop_process
 from .loop import BridgeConfig, ForceLoop, LoopCounters, Snapshot
 from .mapping import DeviceMapping
 from .physics_worker import COMMAND_SIZE, SNAPSHOT_SIZE, SharedSlot, decode_command, encode_snapshot
@@ -98,13 +98,7 @@ class DeviceEndpoint:
             raise BridgeError(str(value))
 
     def close(self) -> None:
-        self._stop.set()
-        if self._proc is not None:
-            self._proc.join(timeout=5.0)
-            if self._proc.is_alive():
-                self._proc.terminate()
-                self._proc.join(timeout=2.0)
-            self._proc = None
+        self._proc = stop_process(self._stop, self._proc)
 
     def __enter__(self) -> DeviceEndpoint:
         return self.start() if self._proc is None else self
