@@ -23,6 +23,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from . import _contact_kernels as ck
+from . import _detect_kernels as dk
 from . import _fem_kernels as kern
 from .fem import CorotationalFEM
 from .surface import CollisionSurface, build_collision_surface
@@ -157,7 +158,7 @@ class ScopeContact:
         n = s.n_features
         det = _Detection(pts, np.empty(n), np.empty(n), vel, np.empty(len(s.edges)),
                          np.empty((len(s.triangles), 2)), 0)
-        crossings, deepest = ck.detect_features(
+        crossings, deepest = dk.detect_features(
             pts, s.edges, s.triangles, s.edge_tolerance_m, s.face_tolerance_m, s.edge_reach_m, s.face_reach_m,
             centre, axis, self.scope.shaft_length_m, self.scope.radius_m, DETECTION_CULL_M, det.gap, det.close_t,
             det.edge_s, det.face_b)
@@ -174,7 +175,7 @@ class ScopeContact:
         """Features closer than ``margin`` plus twice what the scope surface beside them (rigid motion (v, w)
         about the tip centre) moves relative to their vertices in a step."""
         st = self.state
-        return ck.select_candidates(st.gap, st.close_t, st.velocity, self.surface.edges, self.surface.triangles,
+        return dk.select_candidates(st.gap, st.close_t, st.velocity, self.surface.edges, self.surface.triangles,
                                     axis, v, w, margin, self.fem.dt)
 
     def trial_gaps(self, x: np.ndarray, v_nodes: np.ndarray, centre: np.ndarray, axis: np.ndarray) -> np.ndarray:

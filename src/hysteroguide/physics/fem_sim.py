@@ -5,7 +5,7 @@ from __future__ import annotations
 import numpy as np
 
 from ..anatomy import Anatomy
-from . import _contact_kernels as ck
+from . import _detect_kernels as dk
 from .contact import CONTACT_MARGIN_M, PENETRATION_TOLERANCE_M, ContactSolution, ScopeContact
 from .failure import FailureMonitor, TissueFailure
 from .fem import CorotationalFEM
@@ -74,7 +74,7 @@ class FemTissueSim:
         self._samples[0] = c + r * a
         for i, t in enumerate(DEPTH_SAMPLES_BEHIND_CENTRE_M):
             self._samples[i + 1] = c - t * a
-        ck.tissue_depths(self.fem.x, self.fem.tets, self._boundary, self._samples, self._depths)
+        dk.tissue_depths(self.fem.x, self.fem.tets, self._boundary, self._samples, self._depths)
         return float(self._depths.max())
 
     def contact_volume_ratio(self, sol: ContactSolution) -> float:
@@ -85,7 +85,7 @@ class FemTissueSim:
         self._node_flag[:] = False
         rows = sol.nodes[active][sol.weights[active] != 0.0]
         self._node_flag[rows] = True
-        return float(ck.min_volume_ratio(self.fem.x, self.fem.tets, self.fem.volumes, self._node_flag))
+        return float(dk.min_volume_ratio(self.fem.x, self.fem.tets, self.fem.volumes, self._node_flag))
 
     def _with_impulses(self, sol: ContactSolution, v_tissue: np.ndarray, v_scope: np.ndarray,
                        w_scope: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
