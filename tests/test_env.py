@@ -264,3 +264,25 @@ def test_random_and_extreme_actions_on_bank_anatomies():
                     break
         env.close()
     assert steps >= 10_000 and outcomes
+
+
+def test_physics_step_hook_and_commanded_pose(env):
+    """``on_physics_step`` sees every physics step of a control step, in order; ``commanded_pose`` is the
+    integrated command (a copy)."""
+    e = env.unwrapped
+    env.reset(seed=3)
+    tip0, pitch0, yaw0 = e.commanded_pose
+    seen = []
+    e.on_physics_step = seen.append
+    try:
+        env.step(np.array([1.0, 0.0, 0.0, 0.0, 0.0], dtype=np.float32))
+    finally:
+        e.on_physics_step = None
+    assert len(seen) == e.config.frame_skip
+    assert [r.time_s for r in seen] == sorted(r.time_s for r in seen)
+    assert seen[-1].time_s == pytest.approx(e.sim.time_s)
+    tip1, pitch1, yaw1 = e.commanded_pose
+    np.testing.assert_allclose(tip1 - tip0, [e.config.max_translation_mm_s * 1e-3 * e.dt, 0.0, 0.0], atol=1e-12)
+    assert (pitch1, yaw1) == (pitch0, yaw0)
+    tip1[0] += 1.0  # a copy: the env's command is untouched
+    assert e.commanded_pose[0][0] != tip1[0]

@@ -47,16 +47,14 @@ from ..anatomy import Anatomy
 from ..devices import BridgeConfig, DeviceEndpoint, DeviceMapping
 from ..devices.physics_worker import sim_snapshot
 from ..envs.cervical_passage import CervicalPassageEnv, angles_from_axis
-from ..physics import ScopeParams, ScopePose, SimulationUnstable
+from ..physics import ScopeParams, ScopePose
 
 DEVICE_HOST = "127.0.0.1"
 
 
 def commanded_pose(env: CervicalPassageEnv) -> tuple[np.ndarray, float, float]:
-    """The env's commanded pose now: tip (m), pitch and yaw (rad). The env integrates its actions into it and
-    exposes it nowhere else, so this is the one place the trainer reads the env's private state."""
-    e = env.unwrapped
-    return np.asarray(e._cmd_tip, dtype=float), float(e._cmd_pitch), float(e._cmd_yaw)
+    """The env's commanded pose now: tip (m), pitch and yaw (rad) (``CervicalPassageEnv.commanded_pose``)."""
+    return env.unwrapped.commanded_pose
 
 
 def device_action(env: CervicalPassageEnv, target: ScopePose) -> np.ndarray:
@@ -79,35 +77,30 @@ def device_action(env: CervicalPassageEnv, target: ScopePose) -> np.ndarray:
 
 class SnapshotTap:
     """For one trial: after every physics step of the env, publish the scope's state to the device's loop
-    (``with SnapshotTap(env, device, scene):``; the simulator's own ``step`` is back afterwards)."""
+    (``with SnapshotTap(env, device, scene):``, through the env's ``on_physics_step``, unset afterwards)."""
 
     def __init__(self, env: CervicalPassageEnv, device: TrainerDevice, scene: int) -> None:
-        self.sim = env.unwrapped.sim
+        self.env = env.unwrapped
         self.device, self.scene = device, scene
         self.steps = 0
 
     def _publish(self, unstable: bool = False) -> None:
-        self.device.endpoint.publish(sim_snapshot(self.sim, self.steps, unstable=unstable, scene=self.scene))
+        self.device.endpoint.publish(sim_snapshot(self.env.sim, self.steps, unstable=unstable, scene=self.scene))
+
+    def _stepped(self, result: object) -> None:
+        if result is None:  # the step blew up: the loop renders zero at once
+            self._publish(unstable=True)
+            return
+        self.steps += 1
+        self._publish()
 
     def __enter__(self) -> SnapshotTap:
-        sim, step = self.sim, self.sim.step
-
-        def stepped(command):
-            try:
-                res = step(command)
-            except SimulationUnstable:
-                self._publish(unstable=True)  # the loop renders zero at once
-                raise
-            self.steps += 1
-            self._publish()
-            return res
-
-        sim.step = stepped  # an instance attribute over the class's method
+        self.env.on_physics_step = self._stepped
         self._publish()
         return self
 
     def __exit__(self, *exc: object) -> None:
-        self.sim.__dict__.pop("step", None)
+        self.env.on_physics_step = None
 
 
 class TrainerDevice:

@@ -5,6 +5,7 @@ from __future__ import annotations
 import dataclasses
 import math
 from collections import OrderedDict
+from collections.abc import Callable
 from typing import Any
 
 import gymnasium as gym
@@ -13,7 +14,15 @@ from gymnasium import spaces
 
 from .. import __version__
 from ..anatomy import Anatomy, AnatomyParams, build_anatomy
-from ..physics import PHYSICS_DT_S, ScopePose, ScriptedInsertion, SimulationUnstable, TissueSim, tip_reached_cavity
+from ..physics import (
+    PHYSICS_DT_S,
+    ScopePose,
+    ScriptedInsertion,
+    SimulationUnstable,
+    StepResult,
+    TissueSim,
+    tip_reached_cavity,
+)
 from ..trajectory import FAILURE_OUTCOMES, Trajectory, TrajectoryBuilder
 from .config import AnatomyRandomization, EnvConfig, RewardWeights
 from .observations import OBSERVATION_MODES, EndoscopeView, user_observation, user_observation_space
@@ -195,6 +204,9 @@ class CervicalPassageEnv(gym.Env):
         self.workspace: Workspace | None = self._workspace_for(self.anatomy)
         self._builder: TrajectoryBuilder | None = None
         self._trajectory: Trajectory | None = None
+        # called after every physics step with its StepResult (None when the step blew up): a haptic device's
+        # force loop reads the sim's state at the physics rate through it (app/device.py)
+        self.on_physics_step: Callable[[StepResult | None], None] | None = None
         self._reset_state()
 
     # --- simulators ---------------------------------------------------------------------------------------
@@ -301,7 +313,11 @@ class CervicalPassageEnv(gym.Env):
                 outcome = "unstable"
                 self._unstable_reason = str(exc)
                 builder.metadata["unstable_reason"] = self._unstable_reason
+                if self.on_physics_step is not None:
+                    self.on_physics_step(None)
                 break
+            if self.on_physics_step is not None:
+                self.on_physics_step(res)
             self._last_force = res.force_n
             forces.append(float(np.linalg.norm(res.force_n)))
             reached += self._advance_checkpoints(res.tip_position)
@@ -403,6 +419,11 @@ class CervicalPassageEnv(gym.Env):
             "workspace": self.workspace.to_dict() if self.workspace is not None else None,  # of this episode's anatomy
             "workspace_clipped_steps": 0,  # control steps whose command was clipped to it (updated as they happen)
         }
+
+    @property
+    def commanded_pose(self) -> tuple[np.ndarray, float, float]:
+        """The commanded pose the actions integrate: tip (m, world frame), pitch and yaw (rad)."""
+        return self._cmd_tip.copy(), float(self._cmd_pitch), float(self._cmd_yaw)
 
     @property
     def trajectory(self) -> Trajectory | None:
