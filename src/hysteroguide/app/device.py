@@ -17,9 +17,9 @@ process of its own so that it keeps 1 kHz while the env steps, and the trial
   (:func:`device_action`). The env's own workspace clip then applies as for any action;
 - **publishes a snapshot after every physics step** (:class:`SnapshotTap`, the scope's state as the bridge's
   physics publishes it, :func:`~hysteroguide.devices.physics_worker.sim_snapshot`), from which the force loop
-  renders the virtual-coupling force at 1 kHz and sends it back to the device. The env has no per-step hook,
-  so for the trial's duration the tap wraps its simulator's ``step`` (restored afterwards: the pooled env is
-  unchanged for the next trial). Each trial is a new scene: the force ramps from zero again at its start.
+  renders the virtual-coupling force at 1 kHz and sends it back to the device. The tap sets the env's
+  ``on_physics_step`` for the trial's duration (unset afterwards: the pooled env is unchanged for the next
+  trial). Each trial is a new scene: the force ramps from zero again at its start.
 
 **Who drives.** The device wins while it is fresh (a pose within ``BridgeConfig.pose_timeout_s``, 50 ms, the
 same rule under which the loop still renders force): keys and gamepad are ignored then. When no device is
