@@ -201,3 +201,15 @@ def test_a_damaged_cached_mesh_is_rebuilt_never_used(small_params, damage):
     np.testing.assert_array_equal(again.nodes, good.nodes)
     with np.load(path) as data:  # and the cache holds a good entry again
         assert "vis_w" in data.files and data["tets"].max() < len(data["nodes"])
+
+
+def test_compiled_centreline_distance_is_bit_identical_to_numpy():
+    """The meshing size callbacks' distance (compiled, issue 14's meshing speed) gives the numpy expression's
+    floats exactly, so the meshes do not change."""
+    from hysteroguide.anatomy.meshing import _min_distance
+
+    rng = np.random.default_rng(2)
+    c = rng.normal(scale=0.02, size=(250, 3))
+    for p in rng.normal(scale=0.03, size=(200, 3)):
+        ref = float(np.sqrt(((c - tuple(p)) ** 2).sum(1).min()))
+        assert _min_distance(c, float(p[0]), float(p[1]), float(p[2])) == ref

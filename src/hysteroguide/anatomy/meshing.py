@@ -16,6 +16,7 @@ from collections.abc import Callable, Iterator
 from dataclasses import dataclass
 
 import numpy as np
+from numba import njit
 
 from .geometry import MM, CanalGeometry
 
@@ -117,13 +118,28 @@ def _is_inner_point(geo: CanalGeometry, pts: np.ndarray) -> np.ndarray:
     return in_canal | (geo.cavity_level(pts) < 1.2)
 
 
+@njit(cache=True)
+def _min_distance(c: np.ndarray, x: float, y: float, z: float) -> float:
+    """Distance from (x, y, z) to the nearest row of ``c``: the same sums in the same order as numpy's
+    ``sqrt(((c - p) ** 2).sum(1).min())`` (no fastmath), so the mesh sizes and the meshes are unchanged."""
+    best = np.inf
+    for i in range(c.shape[0]):
+        dx, dy, dz = c[i, 0] - x, c[i, 1] - y, c[i, 2] - z
+        d2 = dx * dx + dy * dy + dz * dz
+        if d2 < best:
+            best = d2
+    return np.sqrt(best)
+
+
 def _centreline_distance(geo: CanalGeometry) -> Callable[[float, float, float], float]:
+    """The size callbacks' distance to the canal's centreline: gmsh calls it ~80 000 times an anatomy (numpy per
+    call took 1.3 of the 7 s of a build; compiled, ~0.05 s)."""
     s, c = geo.centreline_samples(300, extra_m=0.0)
     s_end = geo.canal_length_m + 4 * MM
-    c = c[s <= s_end]
+    c = np.ascontiguousarray(c[s <= s_end], dtype=np.float64)
 
     def dist(x: float, y: float, z: float) -> float:
-        return float(np.sqrt(((c - (x, y, z)) ** 2).sum(1).min()))
+        return float(_min_distance(c, x, y, z))
 
     return dist
 
