@@ -45,3 +45,14 @@ def small_demos(small_params, tmp_path_factory):
     for seed in (1, 2):
         run_episode(rec, policy, seed)
     return root, load_demos(root)
+
+
+@pytest.fixture(scope="session")
+def gl():
+    """The process's GL context; the tests that render skip (with the reason) only where EGL is unavailable."""
+    from hysteroguide.render import RenderUnavailable, context
+
+    try:
+        return context.gl_context()
+    except RenderUnavailable as exc:
+        pytest.skip(f"EGL is unavailable here: {exc}")

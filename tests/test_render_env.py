@@ -15,16 +15,6 @@ import hysteroguide  # noqa: F401  (registers the envs)
 from hysteroguide.envs import ENV_ID, USER_ENV_ID, EnvConfig
 from hysteroguide.envs.cervical_passage import CM, CervicalPassageEnv, angles_from_axis
 from hysteroguide.envs.config import CAMERA_FIELDS
-from hysteroguide.render import RenderUnavailable, context
-
-
-@pytest.fixture(scope="module")
-def gl():
-    """The process's GL context; the tests that render skip (with the reason) only where EGL is unavailable."""
-    try:
-        return context.gl_context()
-    except RenderUnavailable as exc:
-        pytest.skip(f"EGL is unavailable here: {exc}")
 
 
 # --- the env ----------------------------------------------------------------------------------------------

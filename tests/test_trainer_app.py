@@ -27,6 +27,7 @@ from hysteroguide.app.session import TRAINEE_DATASET_ID, trainee_folder_name  # 
 from hysteroguide.app.trial import scope_axes_to_action  # noqa: E402
 from hysteroguide.envs.config import EnvConfig  # noqa: E402
 from hysteroguide.instructor.cues import scope_frame  # noqa: E402
+from trainer_client import run_trial  # noqa: E402
 
 TOKEN = "test-token-0123456789"
 BASE = "http://127.0.0.1:8000"
@@ -184,33 +185,13 @@ def test_a_flood_of_messages_is_cut_off(client):
 
 
 # --- a whole trial ----------------------------------------------------------------------------------------------
-def _run_trial(ws, trainee, axes=(1.0, 0.0, 0.0, 0.0, 0.0), timeout_s=120.0):
-    ws.send_text(json.dumps({"type": "start", "trainee": trainee, "cues": "all"}))
-    frames, texts, seq = [], [], 0
-    t0 = time.monotonic()
-    while time.monotonic() - t0 < timeout_s:
-        m = ws.receive()
-        if m.get("text") is not None:
-            d = json.loads(m["text"])
-            texts.append(d)
-            if d["type"] in ("trial_end", "error"):
-                return frames, texts
-            continue
-        header, pos = decode_frame(m["bytes"])
-        frames.append((header, pos))
-        seq += 1
-        ws.send_text(json.dumps({"type": "ack", "seq": header["seq"]}))
-        ws.send_text(json.dumps({"type": "input", "axes": list(axes), "seq": seq, "t_ms": time.time() * 1e3}))
-    raise AssertionError("the trial did not end")
-
-
 def test_a_trial_streams_frames_ends_and_is_recorded_and_assessed(client, resources, small_anatomy):
     from hysteroguide.datasets import load_demos
     from hysteroguide.instructor import assess
 
     with _ws(client) as ws:
         ws.receive_text()
-        frames, texts = _run_trial(ws, "Ann Smith")
+        frames, texts = run_trial(ws, "Ann Smith")
     assert texts[0]["type"] == "trial_started" and texts[0]["trainee"] == "Ann_Smith" and texts[0]["trial"] == 1
     end = texts[-1]
     assert end["type"] == "trial_end" and end["outcome"] == "time_limit", end.get("error")
@@ -234,8 +215,8 @@ def test_two_sessions_do_not_cross(client):
     with _ws(client) as a, _ws(client) as b:
         a.receive_text()
         b.receive_text()
-        fa, ta = _run_trial(a, "alice", axes=(1, 0, 0, 0, 0))
-        fb, tb = _run_trial(b, "bob", axes=(-1, 0, 0, 0, 0))
+        fa, ta = run_trial(a, "alice", axes=(1, 0, 0, 0, 0))
+        fb, tb = run_trial(b, "bob", axes=(-1, 0, 0, 0, 0))
     assert ta[0]["trainee"] == "alice" and tb[0]["trainee"] == "bob"
     assert fa[-1][0]["tip"][0] > fa[0][0]["tip"][0] and fb[-1][0]["tip"][0] < fb[0][0]["tip"][0]
 
@@ -255,7 +236,7 @@ def test_a_physics_failure_ends_the_trial_with_a_message_not_the_server(client, 
     monkeypatch.setattr(CervicalPassageEnv, "step", failing_step)
     with _ws(client) as ws:
         ws.receive_text()
-        _, texts = _run_trial(ws, "crash")
+        _, texts = run_trial(ws, "crash")
     assert texts[-1]["type"] == "trial_end" and texts[-1]["outcome"] == "error"
     assert "the tissue blew up" in texts[-1]["error"]
     assert client.get("/healthz").status_code == 200

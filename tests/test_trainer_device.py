@@ -19,8 +19,7 @@ from fastapi.testclient import TestClient  # noqa: E402
 from typer.testing import CliRunner  # noqa: E402
 
 from hysteroguide.app import Resources, TrainerConfig, create_app  # noqa: E402
-from hysteroguide.app.device import TrainerDevice, commanded_pose, device_action  # noqa: E402
-from hysteroguide.app.protocol import decode_frame  # noqa: E402
+from hysteroguide.app.device import TrainerDevice, device_action  # noqa: E402
 from hysteroguide.devices import BridgeConfig, BridgeError  # noqa: E402
 from hysteroguide.devices.protocol import (  # noqa: E402
     FLAG_CLAMPED,
@@ -30,6 +29,7 @@ from hysteroguide.devices.protocol import (  # noqa: E402
 )
 from hysteroguide.envs.config import EnvConfig  # noqa: E402
 from hysteroguide.physics import ScopePose  # noqa: E402
+from trainer_client import run_trial  # noqa: E402
 
 TOKEN = "device-token-0123456789"
 BASE = "http://127.0.0.1:8000"
@@ -69,28 +69,6 @@ def _ws(client):
     return client.websocket_connect(f"/ws?token={TOKEN}", headers=WS_HEADERS)
 
 
-def _run_trial(ws, trainee, axes, timeout_s=180.0):
-    """A whole trial, the page's keys held at ``axes``: the frames (header, positions, monotonic time received)
-    and the text messages."""
-    ws.send_text(json.dumps({"type": "start", "trainee": trainee, "cues": "all"}))
-    frames, texts, seq = [], [], 0
-    t0 = time.monotonic()
-    while time.monotonic() - t0 < timeout_s:
-        m = ws.receive()
-        if m.get("text") is not None:
-            d = json.loads(m["text"])
-            texts.append(d)
-            if d["type"] in ("trial_end", "error"):
-                return frames, texts
-            continue
-        header, pos = decode_frame(m["bytes"])
-        frames.append((header, pos, time.monotonic()))
-        seq += 1
-        ws.send_text(json.dumps({"type": "ack", "seq": header["seq"]}))
-        ws.send_text(json.dumps({"type": "input", "axes": list(axes), "seq": seq, "t_ms": time.time() * 1e3}))
-    raise AssertionError("the trial did not end")
-
-
 def _wait_disconnected(device, timeout_s=5.0):
     t0 = time.monotonic()
     while device.status()["connected"] and time.monotonic() - t0 < timeout_s:
@@ -104,7 +82,7 @@ def test_device_pose_becomes_bounded_increments_of_the_env_command(small_params)
 
     env = CervicalPassageEnv(small_params)
     env.reset(seed=0)
-    tip, pitch, yaw = commanded_pose(env)
+    tip, pitch, yaw = env.unwrapped.commanded_pose
     axis = axis_from_angles(pitch, yaw)
     step_m = env.config.max_translation_mm_s * 1e-3 * env.dt  # 1 mm per control step
     a = device_action(env, ScopePose.make(tip + [0.3 * step_m, -0.2 * step_m, 0.0], axis))
@@ -115,7 +93,8 @@ def test_device_pose_becomes_bounded_increments_of_the_env_command(small_params)
     a = device_action(env, ScopePose.make(tip, turned))
     assert a[3] == 1.0 and a[4] == -1.0  # 0.2 rad is beyond 0.5 deg per step: clipped at the limit
     env.step(device_action(env, ScopePose.make(tip + [0.0005, 0.0, 0.0], axis)))
-    np.testing.assert_allclose(commanded_pose(env)[0], tip + [0.0005, 0.0, 0.0], atol=1e-12)  # the env went there
+    # the env went there
+    np.testing.assert_allclose(env.unwrapped.commanded_pose[0], tip + [0.0005, 0.0, 0.0], atol=1e-12)
     env.close()
 
 
@@ -182,7 +161,7 @@ def test_without_a_device_the_keyboard_drives_as_before(client, device):
         welcome = json.loads(ws.receive_text())
         assert welcome["type"] == "welcome" and welcome["device"]["port"] == device.port
         assert not welcome["device"]["connected"]
-        frames, texts = _run_trial(ws, "keys", axes=(1.0, 0.0, 0.0, 0.0, 0.0))
+        frames, texts = run_trial(ws, "keys", axes=(1.0, 0.0, 0.0, 0.0, 0.0), timeout_s=180.0)
     end = texts[-1]  # 30 mm/s for 6 s runs into the tissue: any outcome but an error
     assert end["type"] == "trial_end" and end["outcome"] != "error" and end["assessment"], end.get("error")
     headers = [f[0] for f in frames]
@@ -232,7 +211,7 @@ def test_a_device_drives_the_trial_and_feels_the_force(client, resources, device
                 garbage.sendto(rng.bytes(int(rng.integers(0, 200))) if n else b"\0" * 3000, device.endpoint.address)
             garbage.close()
             # the page's keys say "withdraw" throughout: the device must win while it is fresh
-            frames, texts = _run_trial(ws, "hand", axes=(-1.0, 0.0, 0.0, 0.0, 0.0))
+            frames, texts = run_trial(ws, "hand", axes=(-1.0, 0.0, 0.0, 0.0, 0.0), timeout_s=180.0)
             stats = client.get(f"/api/stats?token={TOKEN}").json()
         rec = results.get(timeout=60)
     finally:

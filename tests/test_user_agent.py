@@ -16,17 +16,8 @@ from hysteroguide.cli import app
 from hysteroguide.datasets import render_demo_images
 from hysteroguide.envs import EnvConfig
 from hysteroguide.envs.cervical_passage import CervicalPassageEnv
-from hysteroguide.render import RenderUnavailable, context
 
 PX = 64
-
-
-@pytest.fixture(scope="module")
-def gl():
-    try:
-        return context.gl_context()
-    except RenderUnavailable as exc:
-        pytest.skip(f"EGL is unavailable here: {exc}")
 
 
 def pixel_batch(n: int, seed: int = 0) -> Batch:

@@ -52,18 +52,13 @@ from ..physics import ScopeParams, ScopePose
 DEVICE_HOST = "127.0.0.1"
 
 
-def commanded_pose(env: CervicalPassageEnv) -> tuple[np.ndarray, float, float]:
-    """The env's commanded pose now: tip (m), pitch and yaw (rad) (``CervicalPassageEnv.commanded_pose``)."""
-    return env.unwrapped.commanded_pose
-
-
 def device_action(env: CervicalPassageEnv, target: ScopePose) -> np.ndarray:
     """The env action that moves its commanded pose towards ``target`` (the hand's pose in the world frame),
     at most at the env's speed limits: one control step's translation capped at ``max_translation_mm_s · dt``
     in length, pitch and yaw each at ``max_rotation_deg_s · dt``."""
     e = env.unwrapped
     cfg, dt = e.config, e.dt
-    tip, pitch, yaw = commanded_pose(e)
+    tip, pitch, yaw = e.commanded_pose
     move = (np.asarray(target.tip_position, dtype=float) - tip) / (cfg.max_translation_mm_s * 1e-3 * dt)
     n = float(np.linalg.norm(move))
     if n > 1.0:
@@ -170,4 +165,4 @@ class TrainerDevice:
                 "malformed": s["malformed"], "dropped": s["dropped"], "engagements": s["engagements"]}
 
 
-__all__ = ["SnapshotTap", "TrainerDevice", "commanded_pose", "device_action"]
+__all__ = ["SnapshotTap", "TrainerDevice", "device_action"]

@@ -126,10 +126,8 @@ def assemble_contact(cnodes, cw, cpoint, ct, cgap, centre, axis, radius, local, 
         for a in range(3):
             b[3 * i + a] = frames[i, a, 0] * ux + frames[i, a, 1] * uy + frames[i, a, 2] * uz
         b[3 * i] += cgap[i] / dt
-    # A^-1 among the involved nodes, gathered once into a compact block (3ns x 3ns; issue 16: reading the
-    # 37 MB compliance rows in the loops below jumped between pages at every access), then
-    # T = G A^-1 restricted to the involved nodes: per candidate P = sum_m w_m Csub[node_m block, :] (3 x 3ns),
-    # its 3 rows T = frames P; then W = T G^T + scope term.
+    # A^-1 among the involved nodes, gathered once into a compact block Cs (3ns x 3ns; issue 16: reading the
+    # 37 MB compliance rows in the loops below jumped between pages at every access)
     m3 = 3 * ns
     Cs = np.empty((m3, m3))
     for s in range(ns):
@@ -137,14 +135,14 @@ def assemble_contact(cnodes, cw, cpoint, ct, cgap, centre, axis, radius, local, 
         for a in range(3):
             src = rb + a
             dst = 3 * s + a
-            for q in range(ns):
-                cb = 3 * nodes[q]
-                Cs[dst, 3 * q] = C[src, cb]
-                Cs[dst, 3 * q + 1] = C[src, cb + 1]
-                Cs[dst, 3 * q + 2] = C[src, cb + 2]
+            for col in range(ns):
+                cb = 3 * nodes[col]
+                Cs[dst, 3 * col] = C[src, cb]
+                Cs[dst, 3 * col + 1] = C[src, cb + 1]
+                Cs[dst, 3 * col + 2] = C[src, cb + 2]
     # per candidate: its non-zero (node block, weight) pairs, and q = lever x e for each frame row (the scope's
     # rotational row); then block row by block row (issue 16: T = G A^-1 is never stored, so a sustained ram with
-    # ~500 candidates runs in cache): P = sum_m w_m Csub[node_m block, :] (3 x 3ns), Ti = frames_i P, and for
+    # ~500 candidates runs in cache): P = sum_m w_m Cs[node_m block, :] (3 x 3ns), Ti = frames_i P, and for
     # every j >= i the 3 x 3 block G3 = sum_m w_jm Ti[:, node_jm block] . frames_j^T + the scope's term
     cnt = np.zeros(k, dtype=np.int64)
     sl = np.empty((k, 12), dtype=np.int64)

@@ -78,8 +78,8 @@ class InsertionRecord:
     reached_cavity: bool
     finite: bool
     wall_time_s: float  # the whole loop: the script's commands and the recording included
+    step_time_s: float  # the sim's steps alone (the sum of their wall times)
     failure: dict | None = None  # the tissue-failure event, if the backend reported one (FEM)
-    step_time_s: float = float("nan")  # the sim's steps alone (the sum of their wall times)
 
     @property
     def steps(self) -> int:
@@ -88,10 +88,8 @@ class InsertionRecord:
     @property
     def steps_per_second(self) -> float:
         """Physics steps per second of the sim's steps alone (the scripted path's own geometry, ~0.4 ms a step
-        in Python, is not physics; before issue 16 this rate was of the whole loop); of the whole loop for a
-        record without ``step_time_s``."""
-        t = self.step_time_s if np.isfinite(self.step_time_s) else self.wall_time_s
-        return self.steps / t if t > 0 else float("nan")
+        in Python, is not physics; before issue 16 this rate was of the whole loop)."""
+        return self.steps / self.step_time_s if self.step_time_s > 0 else float("nan")
 
     def summary(self, anatomy: Anatomy, backend: str) -> dict[str, float | int | bool | str]:
         """The figures ``hysteroguide simulate`` reports (forces over every step of the record)."""
@@ -189,6 +187,6 @@ def run_insertion(
         reached_cavity=reached,
         finite=finite,
         wall_time_s=wall,
-        failure=failure,
         step_time_s=stepping,
+        failure=failure,
     )
