@@ -36,7 +36,8 @@ def server(small_anatomy, small_demos, tmp_path_factory):
     config = TrainerConfig(data_dir=tmp_path_factory.mktemp("browser-data"), token=TOKEN, port=0)
     res = Resources(anatomy=small_anatomy, policy=CentrelinePolicy(small_anatomy),
                     cohort=ExpertCohort.from_demos(small_demos[0]), config=config,
-                    env_config=EnvConfig(max_episode_time_s=3.0))
+                    env_config=EnvConfig(max_episode_time_s=6.0))  # 3 s raced the keys test on a slow machine:
+    # its trial hit the limit during the screenshots (the scope frozen, the view covered; fresh-clone CI)
     app = create_app(res)
     urls: list[str] = []
     srv = _Server(app, config, urls.append)
@@ -100,12 +101,23 @@ def test_keys_move_the_scope_on_the_server_and_the_view_is_drawn(server, page):
     first = _shot(page, "trainer-endoscope-start", "#view").mean(axis=2)
     before = _server_tip(app)
     page.keyboard.down("KeyW")
-    time.sleep(1.0)
+    # hold the key until the server's scope has moved (or 30 s) rather than a fixed 1 s
+    t0 = time.monotonic()
+    while time.monotonic() - t0 < 30.0 and _server_tip(app)[0] - before[0] <= 3e-3:
+        time.sleep(0.1)
     page.keyboard.up("KeyW")
     after = _server_tip(app)
     assert after[0] - before[0] > 3e-3, (before, after)  # advanced along the approach (x) by millimetres
     page.wait_for_function("window.__hg.framesDrawn > 8")
-    grey = _shot(page, "trainer-endoscope", "#view").mean(axis=2)
+    # the page draws asynchronously (a render worker, dropped frames, a lowered resolution on a slow machine): look
+    # again for up to 5 s until the view shows the scope's new place (seen 2026-12-18 and 2026-12-21: a first
+    # look nearly uniform and dark, the same as before the keys)
+    t0 = time.monotonic()
+    while True:
+        grey = _shot(page, "trainer-endoscope", "#view").mean(axis=2)
+        if (np.abs(grey - first) > 0.02).mean() > 0.1 or time.monotonic() - t0 > 5.0:
+            break
+        time.sleep(0.25)
     seen = (f"tip {before} -> {after} m; view std {grey.std():.3f}, mean {grey.mean():.3f}, "
             f"share off the corner {(np.abs(grey - grey[0, 0]) > 0.02).mean():.3f}, "
             f"share changed since the start {(np.abs(grey - first) > 0.02).mean():.3f}")
