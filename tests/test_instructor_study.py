@@ -102,6 +102,36 @@ def test_a_followed_cue_acts_one_latency_after_onset(small_anatomy, small_cohort
     assert novice.set_point_n == pytest.approx(before - 0.5 * (before - 1.0))  # a fraction g down to the felt 1 N
 
 
+def _light_then_green(anatomy, recovery_s, amber_steps=30, green_steps=150):
+    """A compliant follower shown an amber light for ``amber_steps`` steps (felt force 1 N), then green: its
+    novice's push set-point before, at the end of the amber and at the end."""
+    cfg = FollowerConfig(compliance=1.0, set_point_recovery_s=recovery_s)
+    novice = _novice(anatomy)
+    f = CueFollower(novice, "sham", np.random.default_rng(1), config=cfg, instructor=_dummy_instructor(anatomy),
+                    sham_source=SilentRecord(("amber",) * amber_steps, (), amber_steps / 30))
+    obs = np.zeros(12)
+    obs[9] = 1.0
+    own, seen = novice.set_point_n, []
+    for k in range(amber_steps + green_steps):
+        t = k * f.dt
+        for p in [p for p in f.pending if p.due_s <= t + 1e-9]:
+            f.pending.remove(p)
+            f._execute(p, t, obs)
+        f.zones.append("green")  # what the instructor showed; the sham's light is its own sequence
+        f._see(None, t, obs)
+        seen.append(novice.set_point_n)
+    return own, seen[amber_steps - 1], seen[-1]
+
+
+def test_a_lowered_push_relaxes_back_once_the_light_is_green(small_anatomy):
+    own, at_amber_end, end = _light_then_green(small_anatomy, 1.0)
+    assert own > 1.0
+    assert at_amber_end == pytest.approx(own - 0.5 * (own - 1.0))  # lowered by g towards the felt 1 N, held
+    assert end == pytest.approx(own, rel=1e-2)  # 5 s of green: back to the novice's own push (e^-5 left)
+    own0, at_amber_end0, end0 = _light_then_green(small_anatomy, 0.0)  # no recovery: the model before
+    assert (own0, at_amber_end0) == (own, at_amber_end) and end0 == pytest.approx(at_amber_end)
+
+
 def test_follower_config_is_validated():
     with pytest.raises(ValueError, match="compliance"):
         FollowerConfig(compliance=1.5)

@@ -23,7 +23,12 @@ Each element, with its source (the §4.6 table unless said; [S] stated, [D] deri
 - **misreading**: 5 % of arrows followed mirror-imaged in the image plane [E];
 - **amber / red light**, "ease off": the push set-point moves a fraction g of the way down to the force felt at
   onset, never below the instructor's green floor 0.5 N ("amber: the novice lowers its push set-point by g")
-  [E]; **STOP light**, "stop — withdraw": halt and withdraw 1 mm [E] (each with probability p);
+  [E]; while the light the novice sees is green again (or, without a light, while no message is on screen) the
+  lowered part relaxes back with a time constant of 1 s [E] (a person eases off at amber and pushes as before
+  once it is green: without it every amber episode lowered the push for good, each lowered push set off more
+  back-offs, and the light made the novices slower and their force integral larger, the 2026-12-17 two-novice
+  run in ``docs/instructor-study/README.md``); **STOP light**, "stop — withdraw": halt and withdraw 1 mm [E]
+  (each with probability p);
 - "slow down": the coming submovements' speed × (1 − g/2); "pause at the internal os": a 1 s pause (the
   instructor counts ≥ 0.3 s as one); "you can advance": ends the wait [E];
 - **load cost**: aim noise (tremor and drift) × 1.1 while a text message is on screen (cognitive load +10 %
@@ -91,6 +96,8 @@ class FollowerConfig:
     withdraw_mm: float = 1.0  # STOP: halt and withdraw 1 mm [E]
     halt_s: float = 0.5  # ...and stay halted this long before the novice's own plan resumes [E]
     set_point_floor_n: float = 0.5  # the lowered set-point never goes below the instructor's green floor [E]
+    set_point_recovery_s: float = 1.0  # the lowered part of the set-point relaxes back with this time constant
+    # while the light is green (0: it never relaxes, the model before 2026-12-21) [E]
     os_pause_s: float = 1.0  # "pause at the internal os": a 1 s pause [E]
     offset_return_s: float = 1.0  # the lateral part of a followed arrow fades back to the novice's own aim over
     # about a second (its plan is along the canal; the part along the canal is kept: the plan moves on) [E]
@@ -170,6 +177,7 @@ class CueFollower:
         self.counts: dict[str, int] = {}
         self.events: list[dict[str, Any]] = []  # every cue episode: onset, kind, latency, complied
         self._zone_seen = "green"
+        self.set_point_lowered_n = 0.0  # how far cues have lowered the novice's push set-point, not yet relaxed
         self._arrow_busy_until = -1.0
         self._message_since: float | None = None
         self._residual = np.zeros(5)
@@ -320,11 +328,15 @@ class CueFollower:
                 self._schedule("arrow", t, c.latency_median_s, {"world": world / np.linalg.norm(world),
                                                                 "axial": axial, "mirrored": mirrored})
         # the messages
+        on = False
         if self.sees_text:
             on = g.show_message and g.message is not None
             if on and g.message_new:
                 self._schedule(g.message.key, t, c.text_latency_median_s, {"force_n": force})
             self.novice.set_noise_gain(c.text_noise_gain if on else 1.0)
+        calm = self._zone_seen == "green" if self.sees_light else not on
+        if calm and self.set_point_lowered_n > 0 and c.set_point_recovery_s > 0:
+            self._relax_set_point(self.set_point_lowered_n * min(1.0, self.dt / c.set_point_recovery_s))
 
     def _hold_fraction(self) -> float:
         return self.instructor.config.hold_fraction if self.instructor is not None else 0.3
@@ -351,17 +363,26 @@ class CueFollower:
             if p.payload["zone"] == "stop":
                 nov.halt_and_withdraw(c.withdraw_mm * 1e-3, c.halt_s)
             else:
-                nov.lower_set_point(max(p.payload["force_n"], c.set_point_floor_n), c.gain)
+                self._lower_set_point(p.payload["force_n"])
         elif kind == "stop_withdraw":
             nov.halt_and_withdraw(c.withdraw_mm * 1e-3, c.halt_s)
         elif kind == "ease_off":
-            nov.lower_set_point(max(p.payload["force_n"], c.set_point_floor_n), c.gain)
+            self._lower_set_point(p.payload["force_n"])
         elif kind == "slow_down":
             nov.slow_down(1.0 - 0.5 * c.gain)
         elif kind == "pause_os":
             nov.pause(c.os_pause_s)
         elif kind == "advance":
             nov.resume()
+
+    def _lower_set_point(self, force_n: float) -> None:
+        before = self.novice.set_point_n
+        self.novice.lower_set_point(max(force_n, self.config.set_point_floor_n), self.config.gain)
+        self.set_point_lowered_n += before - self.novice.set_point_n
+
+    def _relax_set_point(self, by_n: float) -> None:
+        self.novice.raise_set_point(by_n)
+        self.set_point_lowered_n -= by_n
 
     def silent_record(self) -> SilentRecord:
         return SilentRecord(tuple(self.zones), tuple(self.arrow_onsets), len(self.zones) * self.dt)

@@ -224,6 +224,10 @@ class NovicePolicy(ExpertPolicy):
         if self.comfort > toward_n:
             self.comfort = self.comfort - gain * (self.comfort - toward_n)
 
+    def raise_set_point(self, by_n: float) -> None:
+        """Raise the push set-point by ``by_n`` (>= 0): a lowered push relaxing back."""
+        self.comfort = self.comfort + max(float(by_n), 0.0)
+
     def resume(self) -> None:
         """End the current wait now: the next submovement starts at the next step."""
         if self.waiting:
