@@ -106,13 +106,33 @@ def test_a_port_in_use_is_a_bridge_error(small_anatomy):
 
 
 @pytest.mark.parametrize("args, message", [(["--device-port", "70000"], "--device-port 70000"),
-                                           (["--device-max-force-n", "-1"], "--device-max-force-n")])
+                                           (["--device-max-force-n", "-1"], "--device-max-force-n"),
+                                           (["--device-realtime"], "--device-realtime: needs --device-port")])
 def test_trainer_cli_bad_device_options_exit_2(args, message, tmp_path):
     from hysteroguide.cli import app
 
     res = CliRunner().invoke(app, ["trainer", "--data", str(tmp_path / "d"), *args])
     assert res.exit_code == 2 and message in " ".join(res.output.split())
     assert not (tmp_path / "d").exists()
+
+
+def test_the_force_loop_process_asks_for_the_real_time_scheduler(small_anatomy):
+    import os
+
+    plain = TrainerDevice(small_anatomy, port=0).start()
+    rt = TrainerDevice(small_anatomy, port=0, realtime=True).start()
+    try:
+        assert plain.endpoint.realtime_refused is None
+        assert os.sched_getscheduler(plain.endpoint._proc.pid) == os.SCHED_OTHER
+        policy = os.sched_getscheduler(rt.endpoint._proc.pid)
+        refused = rt.endpoint.realtime_refused
+        # granted (root or an rtprio limit): FIFO; refused: an ordinary process, and the reason is said
+        assert (refused is None and policy == os.SCHED_FIFO) or (
+            isinstance(refused, str) and "real-time scheduling refused" in refused and policy == os.SCHED_OTHER)
+        assert os.sched_getscheduler(0) == os.SCHED_OTHER  # this process (the physics) stays an ordinary one
+    finally:
+        rt.close()
+        plain.close()
 
 
 def test_a_new_trial_ramps_the_force_again(small_anatomy):

@@ -103,11 +103,12 @@ class TrainerDevice:
     most one trial at a time."""
 
     def __init__(self, anatomy: Anatomy, *, port: int = 9100, config: BridgeConfig | None = None,
-                 scope: ScopeParams | None = None) -> None:
+                 scope: ScopeParams | None = None, realtime: bool = False) -> None:
         self.config = config or BridgeConfig()
         self.mapping = DeviceMapping.for_anatomy(anatomy, motion_scale=self.config.motion_scale,
                                                  workspace_radius_m=self.config.workspace_radius_m)
-        self.endpoint = DeviceEndpoint(self.mapping, host=DEVICE_HOST, port=port, scope=scope, config=self.config)
+        self.endpoint = DeviceEndpoint(self.mapping, host=DEVICE_HOST, port=port, scope=scope, config=self.config,
+                                       realtime=realtime)
         self._holder: Any = None
         self._lock = threading.Lock()
         self._scene = 0

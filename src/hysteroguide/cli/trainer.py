@@ -31,6 +31,9 @@ def trainer(
                               "off.")] = None,
     device_max_force_n: Annotated[float, typer.Option(
         "--device-max-force-n", help="Largest force sent to the device, N (with --device-port).")] = 12.0,
+    device_realtime: Annotated[bool, typer.Option(
+        "--device-realtime", help="Run the device's force loop under the real-time FIFO scheduler (needs root or "
+                                  "an rtprio limit; with --device-port): steady 1 kHz beside busy trials.")] = False,
 ) -> None:
     """Serve the web trainer: prints 'hysteroguide trainer: http://127.0.0.1:PORT/?token=TOKEN' when ready."""
     from ..app.config import TrainerConfig
@@ -38,6 +41,8 @@ def trainer(
 
     if device_port is not None and not 0 <= device_port <= 65535:
         fail(f"--device-port {device_port}: must be in [0, 65535]")
+    if device_realtime and device_port is None:
+        fail("--device-realtime: needs --device-port (it is the device's force loop that runs in real time)")
     try:
         bridge_config = BridgeConfig(max_force_n=device_max_force_n)
     except ValueError as exc:
@@ -96,12 +101,15 @@ def trainer(
         from ..devices import BridgeError
 
         try:
-            resources.device = TrainerDevice(resources.anatomy, port=device_port, config=bridge_config).start()
+            resources.device = TrainerDevice(resources.anatomy, port=device_port, config=bridge_config,
+                                             realtime=device_realtime).start()
         except BridgeError as exc:
             fail(f"--device-port {device_port}: {exc}")
         console.print(f"haptic device: udp://127.0.0.1:{resources.device.port} (the bridge's protocol, "
                       f"docs/haptic-bridge.md; force loop {bridge_config.loop_rate_hz:g} Hz, max "
                       f"{bridge_config.max_force_n:g} N)", highlight=False)
+        if device_realtime and (why := resources.device.endpoint.realtime_refused):
+            err.print(f"[bold yellow]warning:[/] {why}")
     data.mkdir(parents=True, exist_ok=True)
 
     def ready(url: str) -> None:

@@ -30,7 +30,7 @@ from typing import Any, NamedTuple
 import numpy as np
 
 from ..physics import ScopeParams, ScopePose
-from .bridge import BridgeError, ForceServer, bind_udp, stop_process
+from .bridge import BridgeError, ForceServer, bind_udp, request_realtime, stop_process
 from .loop import BridgeConfig, ForceLoop, LoopCounters, Snapshot
 from .mapping import DeviceMapping
 from .physics_worker import COMMAND_SIZE, SNAPSHOT_SIZE, SharedSlot, decode_command, encode_snapshot
@@ -54,9 +54,12 @@ class DeviceEndpoint:
     """A device's UDP endpoint (``host:port``, 127.0.0.1 by default) whose force loop runs in its own process."""
 
     def __init__(self, mapping: DeviceMapping, *, host: str = "127.0.0.1", port: int = 9100,
-                 scope: ScopeParams | None = None, config: BridgeConfig | None = None) -> None:
+                 scope: ScopeParams | None = None, config: BridgeConfig | None = None,
+                 realtime: bool = False) -> None:
         self.mapping = mapping
         self.host, self.port = host, int(port)
+        self.realtime = bool(realtime)  # the force-loop process asks for the real-time FIFO scheduler
+        self.realtime_refused: str | None = None  # why the OS refused it (after start), None if granted or unasked
         self.scope = scope or ScopeParams()
         self.config = config or BridgeConfig()
         self._ctx = mp.get_context("spawn")
@@ -76,7 +79,7 @@ class DeviceEndpoint:
         self._proc = self._ctx.Process(target=endpoint_main, name="hysteroguide-force-loop", daemon=True,
                                        args=(self.host, self.port, self.mapping, self.scope, self.config,
                                              self._command, self._snapshot, self._stats, self._stop,
-                                             self._status))
+                                             self._status, self.realtime))
         self._proc.start()
         t_end = time.monotonic() + timeout_s
         while True:
@@ -92,7 +95,7 @@ class DeviceEndpoint:
                     raise BridgeError(f"the force loop did not start within {timeout_s:g} s") from None
                 continue
             if kind == "ready":
-                self.port = int(value)
+                self.port, self.realtime_refused = int(value[0]), value[1]
                 return self
             self.close()
             raise BridgeError(str(value))
@@ -158,8 +161,11 @@ class DeviceEndpoint:
 
 
 def endpoint_main(host: str, port: int, mapping: DeviceMapping, scope: ScopeParams, config: BridgeConfig,
-                  command: SharedSlot, snapshot: SharedSlot, stats: SharedSlot, stop: Any, status: Any) -> None:
-    """Entry point of the force-loop process (``multiprocessing`` target): bind, say so, serve until ``stop``."""
+                  command: SharedSlot, snapshot: SharedSlot, stats: SharedSlot, stop: Any, status: Any,
+                  realtime: bool = False) -> None:
+    """Entry point of the force-loop process (``multiprocessing`` target): bind, ask for the real-time scheduler
+    if ``realtime`` (this process only: the caller's physics stays an ordinary one), say so (with the refusal's
+    reason, if any), serve until ``stop``."""
     try:
         sock = bind_udp(host, port)
     except BridgeError as exc:
@@ -175,7 +181,8 @@ def endpoint_main(host: str, port: int, mapping: DeviceMapping, scope: ScopePara
                          float(np.linalg.norm(loop.last_force_n)), loop.last_flags, time.monotonic()])
 
         publish()
-        status.put(("ready", sock.getsockname()[1]))
+        refused = request_realtime() if realtime else None
+        status.put(("ready", (sock.getsockname()[1], refused)))
         server.serve(None, should_stop=stop.is_set, check=publish, status_every_s=STATS_EVERY_S)
     except Exception as exc:  # noqa: BLE001 - said to the parent (which may have stopped waiting)
         status.put(("error", f"the force loop failed: {type(exc).__name__}: {exc}"))
