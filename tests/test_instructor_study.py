@@ -328,6 +328,24 @@ def test_instructor_evaluate_smoke_run_writes_results_and_report(small_params, s
     page = (out / "report.html").read_text()
     assert "<img" in page and "sham" in page
     assert json.loads((tmp_path / "r.json").read_text())["seeds"] == data["seeds"]
+    # an interrupted study goes on with --resume: the first job's two attempts kept, a torn line skipped, the
+    # rest run again, and the attempts are those of the uninterrupted run
+    lines = (out / "attempts.jsonl").read_text().splitlines()
+    (out / "attempts.jsonl").write_text("\n".join(lines[:2]) + "\n" + lines[2][:40])
+    (out / "results.json").unlink()
+    common = ["instructor", "evaluate", "--out", str(out), "--novices", "1", "--workers", "1", "--policy",
+              str(policy), "--experts", str(root), "--trial-limit-s", "0.7", "--resume"]
+    res = CliRunner().invoke(app, common)
+    assert res.exit_code == 0, res.output
+    again = json.loads((out / "results.json").read_text())
+    assert again["timings"]["resumed_attempts"] == 2
+    assert again["attempts"] == data["attempts"] and again["arms"]["none"] == data["arms"]["none"]
+    before = (out / "attempts.jsonl").read_text()
+    res = CliRunner().invoke(app, [*common[:-1], "--seed", "3", "--resume"])  # another study: refused
+    assert res.exit_code == 2 and "other config" in res.output
+    res = CliRunner().invoke(app, [*common[:3], str(tmp_path / "nothing-here"), *common[4:]])
+    assert res.exit_code == 2 and "no study.json" in res.output
+    assert (out / "attempts.jsonl").read_text() == before
 
 
 def test_default_policy_trains_once_into_the_cache(small_params, small_demos, tmp_path, monkeypatch):

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import json
 from contextlib import nullcontext
 from pathlib import Path
 from typing import Annotated
@@ -36,6 +37,9 @@ def evaluate_cmd(
                                                         "keyboard (bang-bang).")] = "gamepad",
     trial_limit_s: Annotated[float | None, typer.Option(help="Time limit of a novice attempt (s); default 300 s. "
                                                              "Shorter only for smoke runs.")] = None,
+    resume: Annotated[bool, typer.Option("--resume", help="Go on with an interrupted study in --out (the same "
+                                                          "options): the attempts in its attempts.jsonl are kept, "
+                                                          "the rest run.")] = False,
 ) -> None:
     """Paired arms none / direction / force / full / sham / oracle on the same novices, the experts as reference:
     DIR/results.json and DIR/report.html."""
@@ -46,8 +50,11 @@ def evaluate_cmd(
         fail(f"--novices {novices} must be in [1, {MAX_NOVICES}]")
     if not 1 <= workers <= 64:
         fail(f"--workers {workers} must be in [1, 64]")
-    if out.exists() and (not out.is_dir() or any(out.iterdir())):
-        fail(f"--out {out}: already holds files; choose a new folder (nothing was changed)")
+    if resume:
+        if not (out / "study.json").is_file():
+            fail(f"--resume: {out} holds no study.json (not a study started by this command)")
+    elif out.exists() and (not out.is_dir() or any(out.iterdir())):
+        fail(f"--out {out}: already holds files; choose a new folder or --resume (nothing was changed)")
     if json_path is not None and json_path.exists() and json_path.is_dir():
         fail(f"--json {json_path}: is a folder")
     check_address(address)
@@ -84,11 +91,24 @@ def evaluate_cmd(
     if str(policy) != SCRIPTED_AGENT:
         _check_policy(policy, params)
 
-    from .._io import write_json
-    from ..evaluation.instructor_study import run_study
+    from .._io import json_default, write_json
+    from ..evaluation.instructor_study import read_attempts, run_study, study_identity
     from ..report.instructor_study import write_study_report
 
-    out.mkdir(parents=True, exist_ok=True)
+    identity = json.loads(json.dumps(study_identity(config, policy, experts, params), default=json_default))
+    done_rows: list[dict] = []
+    if resume:
+        started = json.loads((out / "study.json").read_text())
+        differ = sorted(k for k in set(identity) | set(started) if identity.get(k) != started.get(k))
+        if differ:
+            fail(f"--resume: {out} was started with other {', '.join(differ)}; give the same options (nothing "
+                 "was changed)")
+        if (out / "attempts.jsonl").is_file():
+            done_rows = read_attempts(out / "attempts.jsonl")
+        console.print(f"resuming {out}: {len(done_rows)} attempts already measured")
+    else:
+        out.mkdir(parents=True, exist_ok=True)
+        write_json(out / "study.json", identity)
     with rollouts(address, workers) if address is not None else nullcontext() as mapper, progress_bar() as bar:
         task = bar.add_task("novice attempts", total=n * len(config.arms))
 
@@ -97,7 +117,7 @@ def evaluate_cmd(
                                                          f"{row['outcome']}")
 
         results = run_study(config, policy_path=str(policy), demos_root=experts, anatomy=params, progress=on_attempt,
-                            attempts_log=out / "attempts.jsonl", mapper=mapper)
+                            attempts_log=out / "attempts.jsonl", mapper=mapper, done_rows=done_rows)
     write_json(out / "results.json", results)
     t = results["timings"]["total_s"]
     changed = {k: v for k, v in params.to_dict().items() if AnatomyParams().to_dict().get(k) != v}

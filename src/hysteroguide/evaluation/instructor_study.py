@@ -334,29 +334,36 @@ def _log_rows(path: str | Path | None, rows: list[dict[str, Any]]) -> None:
 def run_study(config: StudyConfig, *, policy_path: str | Path, demos_root: str | Path,
               anatomy: AnatomyParams | None = None,
               progress: Callable[[int, int, dict[str, Any]], None] | None = None,
-              attempts_log: str | Path | None = None, mapper: Mapper | None = None) -> dict[str, Any]:
+              attempts_log: str | Path | None = None, mapper: Mapper | None = None,
+              done_rows: Sequence[dict[str, Any]] = ()) -> dict[str, Any]:
     """Run every (novice, arm) attempt and return the contents of results.json (with ``attempts``: every row).
     ``attempts_log``: a JSON-lines file that receives every attempt's row as soon as it is done (a long study
     interrupted keeps what it measured). ``mapper`` (e.g. Ray tasks, :mod:`hysteroguide.experiments.rollouts`)
     runs the jobs instead of ``config.workers`` local processes; every attempt is seeded, so the rows are the
-    same."""
+    same. ``done_rows``: rows of this same study measured before (an interrupted run's log, :func:`read_attempts`):
+    a job whose every attempt is among them is not run again."""
     from ..datasets import load_demos
 
     params = anatomy or AnatomyParams()
     t0 = time.perf_counter()
     novices = config.novices()
+    wanted = {(i, a) for i, _, _ in novices for a in config.arms}
+    previous = {(r["index"], r["arm"]): r for r in done_rows if (r["index"], r["arm"]) in wanted}
     jobs = []
     for index, style, seed in novices:
         for group in JOB_ARMS:
             arms = tuple(a for a in group if a in config.arms)
-            if arms:
+            if arms and not all((index, a) in previous for a in arms):
                 jobs.append((index, style, seed, config.seed, arms, config.follower))
-    total = sum(len(j[4]) for j in jobs)
+    for j in jobs:  # a job that runs again replaces whatever part of it was measured before (the same rows)
+        for a in j[4]:
+            previous.pop((j[0], a), None)
+    total = len(previous) + sum(len(j[4]) for j in jobs)
     # the longer arms first so that the workers finish together (the oracle's attempts are short)
     jobs.sort(key=lambda j: (j[4][0] == "oracle", -len(j[4])))
-    rows: list[dict[str, Any]] = []
-    done = 0
-    workers = min(config.workers, len(jobs), os.cpu_count() or 1)
+    rows: list[dict[str, Any]] = list(previous.values())
+    done = len(rows)
+    workers = min(config.workers, max(len(jobs), 1), os.cpu_count() or 1)
     init = (params, str(policy_path), str(demos_root), float(config.trial_limit_s))
     if mapper is not None:
         workers = 0  # whatever the mapper runs on
@@ -366,6 +373,8 @@ def run_study(config: StudyConfig, *, policy_path: str | Path, demos_root: str |
             done += len(res)
             if progress is not None:
                 progress(done, total, res[-1])
+    elif not jobs:
+        pass
     elif workers <= 1:
         _init_worker(*init)
         results = (_job(*j) for j in jobs)
@@ -415,5 +424,34 @@ def run_study(config: StudyConfig, *, policy_path: str | Path, demos_root: str |
         "anatomy": params.to_dict(),
         "attempts": rows,
         "expert_values": {k: [float(getattr(m, k)) for m in experts] for k in PAPER_METRICS},
-        "timings": {"total_s": time.perf_counter() - t0, "workers": workers},
+        "timings": {"total_s": time.perf_counter() - t0, "workers": workers, "resumed_attempts": len(previous)},
     }
+
+
+def study_identity(config: StudyConfig, policy_path: str | Path, demos_root: str | Path,
+                   anatomy: AnatomyParams) -> dict[str, Any]:
+    """What makes two runs the same study (``DIR/study.json``; ``--resume`` refuses another): the configuration
+    except the worker count, the policy file's bytes (sha256), the expert dataset and the anatomy."""
+    import hashlib
+
+    cfg = dataclasses.asdict(config)
+    cfg.pop("workers")
+    policy = str(policy_path)
+    digest = hashlib.sha256(Path(policy).read_bytes()).hexdigest() if Path(policy).is_file() else None
+    return {"config": cfg, "policy": policy, "policy_sha256": digest, "experts": str(Path(demos_root).resolve()),
+            "anatomy": anatomy.to_dict()}
+
+
+def read_attempts(path: str | Path) -> list[dict[str, Any]]:
+    """The rows of an attempts log (JSON lines); a torn last line (the run stopped while writing it) is skipped."""
+    import json
+
+    rows = []
+    for line in Path(path).read_text().splitlines():
+        try:
+            r = json.loads(line)
+        except json.JSONDecodeError:
+            continue
+        if isinstance(r, dict) and {"index", "arm"} <= set(r):
+            rows.append(r)
+    return rows
