@@ -340,6 +340,12 @@ def test_instructor_evaluate_smoke_run_writes_results_and_report(small_params, s
     again = json.loads((out / "results.json").read_text())
     assert again["timings"]["resumed_attempts"] == 2
     assert again["attempts"] == data["attempts"] and again["arms"]["none"] == data["arms"]["none"]
+    # the study taken on to 2 novices: the first novice's attempts reused, the second's run (novice-major jobs)
+    res = CliRunner().invoke(app, [*common[:5], "2", *common[6:]])
+    assert res.exit_code == 0, res.output
+    two = json.loads((out / "results.json").read_text())
+    assert two["timings"]["resumed_attempts"] == 6 and len(two["attempts"]) == 12
+    assert [r for r in two["attempts"] if r["index"] == data["attempts"][0]["index"]] == data["attempts"]
     before = (out / "attempts.jsonl").read_text()
     res = CliRunner().invoke(app, [*common[:-1], "--seed", "3", "--resume"])  # another study: refused
     assert res.exit_code == 2 and "other config" in res.output

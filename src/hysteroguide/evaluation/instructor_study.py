@@ -17,7 +17,10 @@ styles only) and ``HELD_OUT_INDEX_START + i`` (1 000 000, 1 000 001, …) for th
 five styles in turn, the held-out style included). The two ranges never meet for fewer than 10⁶ novices.
 
 The study runs in worker processes (default 2, one torch thread each); each job is one novice in one arm (the
-no-cue and the sham attempt of a novice form one job, since the sham replays the no-cue trial's light).
+no-cue and the sham attempt of a novice form one job, since the sham replays the no-cue trial's light). Jobs are
+handed out novice by novice, so a study that is stopped holds complete novices first; since novice ``i`` is the
+same in a study of any size, ``--resume`` with another ``--novices`` reuses them (a 20-novice study stopped after
+12 gives the 12-novice study's attempts, and can be taken on to 20 later).
 """
 
 from __future__ import annotations
@@ -359,8 +362,6 @@ def run_study(config: StudyConfig, *, policy_path: str | Path, demos_root: str |
         for a in j[4]:
             previous.pop((j[0], a), None)
     total = len(previous) + sum(len(j[4]) for j in jobs)
-    # the longer arms first so that the workers finish together (the oracle's attempts are short)
-    jobs.sort(key=lambda j: (j[4][0] == "oracle", -len(j[4])))
     rows: list[dict[str, Any]] = list(previous.values())
     done = len(rows)
     workers = min(config.workers, max(len(jobs), 1), os.cpu_count() or 1)
@@ -431,11 +432,13 @@ def run_study(config: StudyConfig, *, policy_path: str | Path, demos_root: str |
 def study_identity(config: StudyConfig, policy_path: str | Path, demos_root: str | Path,
                    anatomy: AnatomyParams) -> dict[str, Any]:
     """What makes two runs the same study (``DIR/study.json``; ``--resume`` refuses another): the configuration
-    except the worker count, the policy file's bytes (sha256), the expert dataset and the anatomy."""
+    except the worker count and the number of novices (novice ``i`` is the same in a study of any size), the
+    policy file's bytes (sha256), the expert dataset and the anatomy."""
     import hashlib
 
     cfg = dataclasses.asdict(config)
     cfg.pop("workers")
+    cfg.pop("n_novices")
     policy = str(policy_path)
     digest = hashlib.sha256(Path(policy).read_bytes()).hexdigest() if Path(policy).is_file() else None
     return {"config": cfg, "policy": policy, "policy_sha256": digest, "experts": str(Path(demos_root).resolve()),
