@@ -213,3 +213,53 @@ def test_compiled_centreline_distance_is_bit_identical_to_numpy():
     for p in rng.normal(scale=0.03, size=(200, 3)):
         ref = float(np.sqrt(((c - tuple(p)) ** 2).sum(1).min()))
         assert _min_distance(c, float(p[0]), float(p[1]), float(p[2])) == ref
+
+
+def test_surface_meshes_are_checked_whole(default_anatomy):
+    """A surface mesh is kept only when whole (meshing.py ``_check_surface``, which the bank relies on now that
+    gmsh's fallback to MeshAdapt is off): the default's pass; a hole, an edge of three triangles or a degenerate
+    triangle is refused."""
+    from hysteroguide.anatomy.meshing import _check_surface
+
+    geo = default_anatomy.geometry
+    vis, col = default_anatomy.visual, default_anatomy.collision
+    _check_surface(geo, vis.vertices, vis.triangles, "visual", closed=True)
+    _check_surface(geo, col.vertices, col.triangles, "collision", closed=False)  # open at the external os only
+    with pytest.raises(RuntimeError, match="visual mesh has a hole"):
+        _check_surface(geo, vis.vertices, vis.triangles[1:], "visual", closed=True)
+    s, _ = geo.project(col.vertices[col.triangles].mean(axis=1))
+    deep = int(np.argmax(s))  # a triangle deep in the canal (or cavity) gone: a hole the scope could pass
+    with pytest.raises(RuntimeError, match="mm from the external os"):
+        _check_surface(geo, col.vertices, np.delete(col.triangles, deep, axis=0), "collision", closed=False)
+    t = col.triangles
+    fin = np.array([[t[0, 0], t[0, 1], t[5, 2]]])  # a third triangle on one edge
+    with pytest.raises(RuntimeError, match="shared by 3"):
+        _check_surface(geo, col.vertices, np.concatenate([t, fin]), "collision", closed=False)
+    flat = np.array([[t[0, 0], t[0, 0], t[0, 1]]])
+    with pytest.raises(RuntimeError, match="degenerate"):
+        _check_surface(geo, col.vertices, np.concatenate([t, flat]), "collision", closed=False)
+
+
+def test_the_canal_that_hung_gmsh_meshes():
+    """Draw 26 of the test split (13.4 mm, 115°, a wide os) hung gmsh's fallback to MeshAdapt for minutes (the
+    bank's 120 s timeout replaced it); without the fallback it meshes in seconds, whole. Run in a child process,
+    so that a regression fails here after 120 s instead of hanging the suite."""
+    import subprocess
+    import sys
+
+    params = {"canal_length_mm": 13.44, "external_os_diameter_mm": 8.71, "mid_canal_diameter_mm": 9.78,
+              "internal_os_diameter_mm": 6.83, "isthmus_length_mm": 8.06, "tortuosity_mm": 2.13,
+              "flexion_angle_deg": 114.57, "version_deg": 27.07, "cervix_outer_diameter_mm": 25.77}
+    code = ("import json, sys; from hysteroguide.anatomy import AnatomyParams; "
+            "from hysteroguide.anatomy.geometry import CanalGeometry; "
+            "from hysteroguide.anatomy.meshing import build_meshes; "
+            "r = build_meshes(CanalGeometry.from_params(AnatomyParams(**json.loads(sys.argv[1])))); "
+            "print(len(r.tets), len(r.collision_triangles), len(r.visual_triangles))")
+    try:
+        out = subprocess.run([sys.executable, "-c", code, json.dumps(params)], capture_output=True, text=True,
+                             timeout=120)
+    except subprocess.TimeoutExpired:
+        pytest.fail("meshing the canal that hung gmsh took over 120 s: the MeshAdapt fallback is back?")
+    assert out.returncode == 0, out.stderr[-2000:]
+    n_tets, n_col, n_vis = map(int, out.stdout.split())
+    assert abs(n_tets - 2900) < 290 and abs(n_col - 3000) < 300 and abs(n_vis - 29000) < 2900

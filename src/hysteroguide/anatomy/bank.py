@@ -45,7 +45,7 @@ import numpy as np
 from .._io import cache_dir, write_json
 from .difficulty import STRATA, Difficulty, difficulty
 from .distribution import AnatomyDistribution
-from .model import Anatomy, _cache_key, build_anatomy
+from .model import _CACHE_VERSION, Anatomy, _cache_key, build_anatomy
 from .params import AnatomyError, AnatomyParams
 
 SPLITS = ("train", "validation", "test")
@@ -96,8 +96,9 @@ class BankSpec:
 
     @property
     def tag(self) -> str:
-        """``name-vN-hash``: the hash covers the whole spec, so an edited distribution never reuses a manifest."""
-        blob = json.dumps(self.to_dict(), sort_keys=True).encode()
+        """``name-vN-hash``: the hash covers the whole spec and the meshing's version, so an edited distribution
+        or meshing (which may accept a draw that failed before) never reuses a manifest."""
+        blob = json.dumps({**self.to_dict(), "meshing": _CACHE_VERSION}, sort_keys=True).encode()
         return f"{self.name}-v{self.version}-{hashlib.sha256(blob).hexdigest()[:10]}"
 
     def seed(self, split: str) -> int:

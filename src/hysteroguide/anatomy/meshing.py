@@ -152,6 +152,12 @@ def _set_common_options(gmsh: object) -> None:
     opt.setNumber("Mesh.Algorithm", 6)
     opt.setNumber("Mesh.Algorithm3D", 1)
     opt.setNumber("Mesh.Optimize", 1)
+    # No fallback from 2D Delaunay to MeshAdapt: on the loft of some short, strongly bent canals gmsh's switch
+    # spun in MeshAdapt's retries for minutes ("elements remain invalid", refine the edges, again; draw 26 of the
+    # test split, 13.4 mm at 115°: still in the first collision mesh after 300 s), the bank's 120 s timeout then
+    # replacing the draw. Without the switch the same draw meshes in 5 s into a whole surface (one boundary loop,
+    # at the external os; consistent orientation). Every surface mesh is checked (_check_surface) instead.
+    opt.setNumber("Mesh.AlgorithmSwitchOnFailure", 0)
 
 
 def _search_scale(run: Callable[[float], int], target: int, power: float, start: float) -> float:
@@ -273,8 +279,34 @@ def build_meshes(geo: CanalGeometry) -> RawMeshes:
         h_vis = _search_scale(count(False), p.target_visual_faces, 2.0, h1)
         vis_v, vis_t, vis_inner = mesh_surface(h_vis, False)
 
+    _check_surface(geo, col_v, col_t, "collision", closed=False)
+    _check_surface(geo, vis_v, vis_t, "visual", closed=True)
     col_t = _orient_outward_from_lumen(geo, col_v, col_t)
     return RawMeshes(nodes, tets, inner_f, outer_f, col_v, col_t, vis_v, vis_t, vis_inner)
+
+
+OS_LOOP_TOLERANCE_M = 0.5e-3  # the collision mesh's open edges lie on the external os plane (measured: 1e-15 mm)
+
+
+def _check_surface(geo: CanalGeometry, v: np.ndarray, t: np.ndarray, what: str, *, closed: bool) -> None:
+    """Raise (the anatomy then fails, and the bank replaces it) unless the surface mesh is whole: no degenerate
+    triangle, no edge shared by more than two triangles, and no open edge except, on the open collision surface,
+    around the external os (every open edge's ends within ``OS_LOOP_TOLERANCE_M`` of its plane)."""
+    area = 0.5 * np.linalg.norm(np.cross(v[t[:, 1]] - v[t[:, 0]], v[t[:, 2]] - v[t[:, 0]]), axis=1)
+    if not len(t) or area.min() <= 1e-12:
+        raise RuntimeError(f"the {what} mesh has a degenerate triangle")
+    edges, uses = np.unique(np.sort(np.concatenate([t[:, [0, 1]], t[:, [1, 2]], t[:, [2, 0]]]), axis=1), axis=0,
+                            return_counts=True)
+    if uses.max() > 2:
+        raise RuntimeError(f"the {what} mesh is not a surface: an edge is shared by {uses.max()} triangles")
+    open_ends = np.unique(edges[uses == 1])
+    if closed and len(open_ends):
+        raise RuntimeError(f"the {what} mesh has a hole ({len(open_ends)} vertices on open edges)")
+    if len(open_ends):  # the external os: the plane through the canal's start, normal to its tangent there
+        s0 = np.zeros(1)
+        depth = np.abs((v[open_ends] - geo.point(s0)[0]) @ geo.tangent(s0)[0])
+        if float(depth.max()) > OS_LOOP_TOLERANCE_M:
+            raise RuntimeError(f"the {what} mesh has a hole {1e3 * float(depth.max()):.1f} mm from the external os")
 
 
 def signed_volumes(nodes: np.ndarray, tets: np.ndarray) -> np.ndarray:

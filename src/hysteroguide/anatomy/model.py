@@ -19,7 +19,7 @@ from .geometry import MM, CanalGeometry
 from .meshing import build_meshes
 from .params import AnatomyParams
 
-_CACHE_VERSION = "3"  # bump when meshing changes
+_CACHE_VERSION = "4"  # bump when meshing changes (4: no MeshAdapt fallback, surfaces checked; the default unchanged)
 _ANCHOR_FROM_FRACTION = 0.35  # the supravaginal cervix (held by the ligaments) starts here [E]
 
 
