@@ -1,7 +1,19 @@
-"""Learning-speed benchmark: which combination of SAC options learns the cervical passage fastest.
+"""Learning-speed benchmark: which combination of SAC options learns the cervical passage fastest, and learning
+curves over seeds for our presets beside the Stable-Baselines3 peer.
 
     python benchmarks/learning.py [--episodes 40] [--eval-every 5] [--eval-episodes 5] [--json FILE]
         [--variants fast,no_layernorm,...] [--demos DIR]
+    python benchmarks/learning.py --presets fast,paper,sb3 --seeds 3 --episodes 300 [--eval-every 10]
+        [--eval-episodes 5] [--json FILE] [--plot docs/learning-curves.png] [--demos DIR]
+
+**Seeds mode** (``--presets``; issue 13's contract): each learner (a preset of ``hysteroguide.agents.PRESETS``
+without its stopping rule, or ``sb3``: :func:`hysteroguide.experiments.learning.run_sb3`) on seeds 0 … N−1, one
+after the other in this process; per learner and seed the evaluation curve, every training episode's success,
+the episodes to the first perfect evaluation and the wall time; over seeds the mean with a bootstrap 95 % band,
+the interquartile mean and the 20-episode windows of training success
+(:func:`hysteroguide.experiments.learning.summarise`). The JSON holds all of it; ``--plot`` draws the curves.
+
+**Variants mode** (``--variants``, the default):
 
 Each variant trains from the same expert cohort (the cached default, or --demos) on the default anatomy, seed 0,
 evaluating the deterministic policy every ``--eval-every`` episodes on ``--eval-episodes`` fixed starts. The table
@@ -13,6 +25,7 @@ from __future__ import annotations
 
 import argparse
 import os
+import platform
 import sys
 import tempfile
 import time
@@ -42,15 +55,77 @@ VARIANTS = {
 }
 
 
+def seeds_mode(args: argparse.Namespace) -> int:
+    from hysteroguide.experiments.learning import SB3, run_preset, run_sb3, summarise
+
+    learners = [p for p in args.presets.split(",") if p]
+    unknown = [p for p in learners if p != SB3 and p not in PRESETS]
+    if unknown or not learners or args.seeds < 1:
+        print(f"error: --presets {args.presets!r}: allowed are {', '.join([*PRESETS, SB3])}" if unknown or not learners
+              else "error: --seeds must be >= 1", file=sys.stderr)
+        return 2
+    if SB3 in learners:
+        try:
+            import stable_baselines3  # noqa: F401
+        except ImportError:
+            print("error: --presets sb3 needs stable-baselines3 (pip install stable-baselines3)", file=sys.stderr)
+            return 2
+    torch.set_num_threads(1)
+    demos = load_demos(args.demos or default_demos()).transitions()
+    common = {"episodes": args.episodes, "eval_every": args.eval_every, "eval_episodes": args.eval_episodes,
+              "demos": demos, "env_factory": CervicalPassageEnv}
+    curves = []
+    for learner in learners:
+        for seed in range(args.seeds):
+            if learner == SB3:
+                c = run_sb3(seed, pretrain_updates=FAST.schedule.pretrain_updates, **common)
+            else:
+                with tempfile.TemporaryDirectory() as tmp:
+                    c = run_preset(learner, seed, run_dir=Path(tmp) / "run", **common)
+            curves.append(c)
+            print(f"{learner:8s} seed {seed}: first 5/5 at {c.first_perfect!s:>5s} | final eval "
+                  f"{100 * (c.eval_success[-1] if c.eval_success else 0):3.0f} % | train successes "
+                  f"{sum(c.train_success)}/{len(c.train_success)} | {c.wall_s:.0f} s", flush=True)
+    summary = summarise(curves)
+    print(f"{'learner':8s} {'seeds':>5s} {'first 5/5 (median)':>19s} {'reached':>8s} {'final IQM':>9s} "
+          f"{'stable':>6s} {'wall (median)':>13s}")
+    for learner, s in summary.items():
+        med = "-" if s["first_perfect_median"] is None else f"{s['first_perfect_median']:.0f}"
+        fin = "-" if s["final_eval_iqm"] is None else f"{100 * s['final_eval_iqm']:.0f} %"
+        print(f"{learner:8s} {s['n_seeds']:5d} {med:>19s} {s['first_perfect_reached']:>4d}/{s['n_seeds']:<3d} "
+              f"{fin:>9s} {s['stable_seeds']:>3d}/{s['n_seeds']:<2d} {s['wall_s_median']:12.0f}s")
+    data = {"episodes": args.episodes, "eval_every": args.eval_every, "eval_episodes": args.eval_episodes,
+            "seeds": args.seeds, "curves": [c.to_dict() for c in curves], "summary": summary,
+            "machine": f"{platform.machine()}, {os.cpu_count()} cores, Python {platform.python_version()}",
+            "command": "python benchmarks/learning.py " + " ".join(sys.argv[1:])}
+    if args.json:
+        from hysteroguide._io import write_json
+
+        write_json(args.json, data)
+    if args.plot:
+        from hysteroguide.experiments.plots import learning_curves
+
+        learning_curves(summary, data["curves"], args.plot)
+    return 0
+
+
 def main() -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--episodes", type=int, default=40)
     ap.add_argument("--eval-every", type=int, default=5)
     ap.add_argument("--eval-episodes", type=int, default=5)
     ap.add_argument("--variants", default=",".join(VARIANTS))
+    ap.add_argument("--presets", default=None, help="seeds mode: learners, e.g. fast,paper,sb3")
+    ap.add_argument("--seeds", type=int, default=3, help="seeds mode: seeds 0 … N-1 per learner")
+    ap.add_argument("--plot", type=Path, default=None, help="seeds mode: the learning-curve figure")
     ap.add_argument("--demos", type=Path)
     ap.add_argument("--json", type=Path)
     args = ap.parse_args()
+    if args.episodes < 1 or args.eval_every < 1 or args.eval_episodes < 1:
+        print("error: --episodes, --eval-every and --eval-episodes must be >= 1", file=sys.stderr)
+        return 2
+    if args.presets is not None:
+        return seeds_mode(args)
     names = [v for v in args.variants.split(",") if v]
     unknown = [v for v in names if v not in VARIANTS]
     if unknown or args.episodes < 1 or args.eval_every < 1 or args.eval_episodes < 1:

@@ -1,5 +1,7 @@
-"""Sweep figures: each metric against each swept parameter (seeds as points, medians as lines), and a heat map
-of the ranked metric's median over two grid parameters."""
+"""Experiment figures: for a sweep, each metric against each swept parameter (seeds as points, medians as lines)
+and a heat map of the ranked metric's median over two grid parameters; for a multi-seed learning study
+(:mod:`.learning`), the evaluation success over training episodes per learner (the mean over seeds with its
+bootstrap band, the interquartile mean, each seed thin) beside the 20-episode windows of training success."""
 
 from __future__ import annotations
 
@@ -78,6 +80,34 @@ def heatmap(spec: SweepSpec, rows: list[dict[str, Any]], path: str | Path) -> Pa
             if np.isfinite(grid[b, a]):
                 ax.text(a, b, f"{grid[b, a]:.3g}", ha="center", va="center", color="w", fontsize=8)
     fig.colorbar(im, ax=ax, label=f"median {LABELS.get(spec.metric, spec.metric)}")
+    fig.tight_layout()
+    return _save(fig, path)
+
+
+def learning_curves(summary: dict[str, Any], curves: list[dict[str, Any]], path: str | Path) -> Path:
+    """``summary``: :func:`.learning.summarise`'s; ``curves``: the seeds' :meth:`SeedCurve.to_dict`."""
+    fig, (ax, aw) = plt.subplots(1, 2, figsize=(11, 3.8))
+    colours = plt.rcParams["axes.prop_cycle"].by_key()["color"]
+    for k, (learner, s) in enumerate(summary.items()):
+        c = colours[k % len(colours)]
+        mine = [x for x in curves if x["learner"] == learner]
+        for x in mine:
+            ax.plot(x["eval_at"], x["eval_success"], color=c, lw=0.6, alpha=0.35)
+            w = x["windows"]
+            aw.plot(np.arange(len(w)) + 20, w, color=c, lw=0.6, alpha=0.5)
+        e = [b["episode"] for b in s["band"]]
+        ax.fill_between(e, [b["ci95_low"] for b in s["band"]], [b["ci95_high"] for b in s["band"]], color=c,
+                        alpha=0.18, lw=0)
+        ax.plot(e, [b["mean"] for b in s["band"]], color=c, lw=2, label=f"{learner} (n = {s['n_seeds']}): mean")
+        ax.plot(e, [b["iqm"] for b in s["band"]], color=c, lw=1.2, ls=":", label=f"{learner}: IQM")
+        aw.plot([], [], color=c, label=learner)
+    ax.set(xlabel="training episode", ylabel="evaluation success (deterministic policy)", ylim=(-0.03, 1.03),
+           title="evaluation success: mean over seeds, bootstrap 95 % band")
+    aw.axhline(0.95, color="#888888", lw=0.8, ls="--")
+    aw.set(xlabel="last episode of the 20-episode window", ylabel="training success in the window",
+           ylim=(-0.03, 1.03), title="training success, 20-episode windows (each seed)")
+    ax.legend(fontsize=7, loc="lower right")
+    aw.legend(fontsize=7, loc="lower right")
     fig.tight_layout()
     return _save(fig, path)
 

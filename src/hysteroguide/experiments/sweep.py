@@ -280,12 +280,13 @@ def point_summary(spec: SweepSpec, rows: list[dict[str, Any]], seed: int = 0) ->
                                  "n_finished": len(done), "metrics": {}}
         for m in TRIAL_METRICS:
             x = np.array([r["metrics"][m] for r in done if r["metrics"].get(m) is not None], dtype=float)
-            entry["metrics"][m] = _stats(x, rng) if len(x) else None  # None: no seed had the metric defined
+            entry["metrics"][m] = seed_stats(x, rng) if len(x) else None  # None: no seed had the metric defined
         out.append(entry)
     return out
 
 
-def _stats(x: np.ndarray, rng: np.random.Generator) -> dict[str, float]:
+def seed_stats(x: np.ndarray, rng: np.random.Generator) -> dict[str, float]:
+    """Median, mean, interquartile mean and a bootstrap 95 % CI of the mean (2000 resamples) of values over seeds."""
     boot = rng.choice(x, size=(2000, len(x)), replace=True).mean(axis=1)
     lo, hi = np.percentile(boot, [2.5, 97.5])
     return {"median": float(np.median(x)), "mean": float(np.mean(x)), "iqm": iqm(x), "ci95_low": float(lo),
