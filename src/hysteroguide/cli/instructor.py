@@ -128,7 +128,9 @@ def evaluate_cmd(
                                       "trial limit": f"{config.trial_limit_s:g} s", "input": input_,
                                       "policy": str(policy),
                                       "experts": str(experts), "workers": results["timings"]["workers"],
-                                      "wall time": f"{t / 60:.1f} min"})
+                                      "wall time": f"{t / 60:.1f} min" + (
+                                          f" (this run; {results['timings']['resumed_attempts']} attempts were "
+                                          "measured before it)" if resume else "")})
     if json_path is not None:
         write_json(json_path, results)
     _print(results)
