@@ -229,7 +229,7 @@ def test_an_interrupted_sweep_resumes_with_the_same_results(local_ray, small_dem
     proc = subprocess.Popen([sys.executable, "-m", "hysteroguide.cli", "sweep", "--config", str(cfg), "--out",
                              str(out), "--max-concurrent", "1"], stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
                             env=env)
-    deadline = time.monotonic() + 240
+    deadline = time.monotonic() + 600  # 240 s ran out once on a machine running 5 processes on 2 cores (2026-12-21)
     while time.monotonic() < deadline and read_final(out / "p000-s0") is None and proc.poll() is None:
         time.sleep(0.5)
     assert read_final(out / "p000-s0") is not None, proc.stdout.read().decode()[-2000:] if proc.poll() else ""
