@@ -340,6 +340,20 @@ def test_instructor_evaluate_smoke_run_writes_results_and_report(small_params, s
     again = json.loads((out / "results.json").read_text())
     assert again["timings"]["resumed_attempts"] == 2
     assert again["attempts"] == data["attempts"] and again["arms"]["none"] == data["arms"]["none"]
+    # what is measured so far, without running anything: the missing attempts listed
+    lines = (out / "attempts.jsonl").read_text().splitlines()
+    (out / "attempts.jsonl").write_text("\n".join(lines[:2]) + "\n")
+    res = CliRunner().invoke(app, [*common, "--summarise-only"])
+    assert res.exit_code == 0, res.output
+    part = json.loads((out / "results.json").read_text())
+    assert len(part["attempts"]) == 2 and {m["arm"] for m in part["missing"]} == {"direction", "force", "full",
+                                                                                   "oracle"}
+    assert part["arms"]["sham"]["n"] == 1 and part["arms"]["full"]["n"] == 0
+    assert len((out / "attempts.jsonl").read_text().splitlines()) == 2  # nothing ran
+    res = CliRunner().invoke(app, common)  # and on to the whole study again
+    assert res.exit_code == 0 and json.loads((out / "results.json").read_text())["attempts"] == data["attempts"]
+    res = CliRunner().invoke(app, [*common[:-1], "--summarise-only"])
+    assert res.exit_code == 2 and "needs --resume" in res.output
     # the study taken on to 2 novices: the first novice's attempts reused, the second's run (novice-major jobs)
     res = CliRunner().invoke(app, [*common[:5], "2", *common[6:]])
     assert res.exit_code == 0, res.output

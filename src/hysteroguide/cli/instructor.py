@@ -40,6 +40,9 @@ def evaluate_cmd(
     resume: Annotated[bool, typer.Option("--resume", help="Go on with an interrupted study in --out (the same "
                                                           "options): the attempts in its attempts.jsonl are kept, "
                                                           "the rest run.")] = False,
+    summarise_only: Annotated[bool, typer.Option("--summarise-only", help="With --resume: run nothing; the results "
+                                                                          "of the attempts measured so far, the "
+                                                                          "others listed as missing.")] = False,
 ) -> None:
     """Paired arms none / direction / force / full / sham / oracle on the same novices, the experts as reference:
     DIR/results.json and DIR/report.html."""
@@ -50,6 +53,8 @@ def evaluate_cmd(
         fail(f"--novices {novices} must be in [1, {MAX_NOVICES}]")
     if not 1 <= workers <= 64:
         fail(f"--workers {workers} must be in [1, 64]")
+    if summarise_only and not resume:
+        fail("--summarise-only: needs --resume (it summarises a study in --out)")
     if resume:
         if not (out / "study.json").is_file():
             fail(f"--resume: {out} holds no study.json (not a study started by this command)")
@@ -119,7 +124,8 @@ def evaluate_cmd(
                                                          f"{row['outcome']}")
 
         results = run_study(config, policy_path=str(policy), demos_root=experts, anatomy=params, progress=on_attempt,
-                            attempts_log=out / "attempts.jsonl", mapper=mapper, done_rows=done_rows)
+                            attempts_log=out / "attempts.jsonl", mapper=mapper, done_rows=done_rows,
+                            run_missing=not summarise_only)
     write_json(out / "results.json", results)
     t = results["timings"]["total_s"]
     changed = {k: v for k, v in params.to_dict().items() if AnatomyParams().to_dict().get(k) != v}

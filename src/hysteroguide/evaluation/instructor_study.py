@@ -338,13 +338,15 @@ def run_study(config: StudyConfig, *, policy_path: str | Path, demos_root: str |
               anatomy: AnatomyParams | None = None,
               progress: Callable[[int, int, dict[str, Any]], None] | None = None,
               attempts_log: str | Path | None = None, mapper: Mapper | None = None,
-              done_rows: Sequence[dict[str, Any]] = ()) -> dict[str, Any]:
+              done_rows: Sequence[dict[str, Any]] = (), run_missing: bool = True) -> dict[str, Any]:
     """Run every (novice, arm) attempt and return the contents of results.json (with ``attempts``: every row).
     ``attempts_log``: a JSON-lines file that receives every attempt's row as soon as it is done (a long study
     interrupted keeps what it measured). ``mapper`` (e.g. Ray tasks, :mod:`hysteroguide.experiments.rollouts`)
     runs the jobs instead of ``config.workers`` local processes; every attempt is seeded, so the rows are the
     same. ``done_rows``: rows of this same study measured before (an interrupted run's log, :func:`read_attempts`):
-    a job whose every attempt is among them is not run again."""
+    a job whose every attempt is among them is not run again. ``run_missing=False``: nothing is run; the results are
+    those of the measured attempts, and the attempts not measured are listed under ``missing`` (an arm's figures
+    are then over the novices it has)."""
     from ..datasets import load_demos
 
     params = anatomy or AnatomyParams()
@@ -358,6 +360,10 @@ def run_study(config: StudyConfig, *, policy_path: str | Path, demos_root: str |
             arms = tuple(a for a in group if a in config.arms)
             if arms and not all((index, a) in previous for a in arms):
                 jobs.append((index, style, seed, config.seed, arms, config.follower))
+    missing = []
+    if not run_missing:
+        missing = [{"index": i, "arm": a} for i, _, _ in novices for a in config.arms if (i, a) not in previous]
+        jobs = []
     for j in jobs:  # a job that runs again replaces whatever part of it was measured before (the same rows)
         for a in j[4]:
             previous.pop((j[0], a), None)
@@ -425,6 +431,7 @@ def run_study(config: StudyConfig, *, policy_path: str | Path, demos_root: str |
         "anatomy": params.to_dict(),
         "attempts": rows,
         "expert_values": {k: [float(getattr(m, k)) for m in experts] for k in PAPER_METRICS},
+        "missing": missing,
         "timings": {"total_s": time.perf_counter() - t0, "workers": workers, "resumed_attempts": len(previous)},
     }
 
