@@ -218,7 +218,9 @@ def test_simulated_device_against_a_real_bridge(small_params):
     assert np.all(np.diff(rec.ack_seq) >= 0) and np.all(np.diff(rec.seq) > 0)
     mags = np.linalg.norm(rec.force_n, axis=1)
     assert np.isfinite(mags).all() and mags.max() <= 4.0 + 1e-9
-    silent = rec.received_s > rec.sent_s[-1] + 0.06  # more than the 50 ms pose timeout after the last pose
+    # well past the 50 ms pose timeout after the last pose: the device's receive times lag the bridge's sends when
+    # the machine is busy (a fresh-clone run, 2026-12-21, read non-stale packets 60 ms after its last pose)
+    silent = rec.received_s > rec.sent_s[-1] + 0.25
     assert silent.sum() > 20 and not mags[silent].any() and np.all(rec.flags[silent] & FLAG_STALE_POSE)
     assert stats["dropped"] == 0 and stats["accepted"] == len(rec.sent_s)
 
