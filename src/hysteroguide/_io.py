@@ -1,4 +1,5 @@
-"""Atomic file writing: write to a temporary file in the same folder, then rename over the target."""
+"""Atomic file writing (write to a temporary file in the same folder, then rename over the target), and reading
+back the JSON-lines logs that long runs append to."""
 
 from __future__ import annotations
 
@@ -49,6 +50,18 @@ def savez(path: str | Path, **arrays: np.ndarray) -> Path:
             np.savez_compressed(fh, **arrays)
 
     return write_with(path, writer)
+
+
+def read_jsonl(path: str | Path) -> list[Any]:
+    """The rows of a JSON-lines log; a line that does not parse (a torn last line, from a killed writer) is
+    skipped."""
+    rows = []
+    for line in Path(path).read_text().splitlines():
+        try:
+            rows.append(json.loads(line))
+        except json.JSONDecodeError:
+            continue
+    return rows
 
 
 def cache_dir() -> Path:

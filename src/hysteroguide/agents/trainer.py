@@ -34,7 +34,7 @@ import gymnasium as gym
 import numpy as np
 import torch
 
-from .._io import write_text, write_with
+from .._io import read_jsonl, write_text, write_with
 from ..datasets import ImageDemos, Transitions
 from ..envs.rollout import run_episode
 from ..envs.settings import env_settings
@@ -407,14 +407,7 @@ def load_checkpoint(path: str | Path) -> dict[str, Any]:
 
 def read_metrics(run_dir: str | Path) -> list[dict[str, Any]]:
     """The rows of a run's ``metrics.jsonl`` (a torn last line, from a killed run, is skipped)."""
-    path = Path(run_dir) / METRICS_FILE
-    rows = []
-    for line in path.read_text().splitlines():
-        try:
-            rows.append(json.loads(line))
-        except json.JSONDecodeError:
-            continue
-    return rows
+    return read_jsonl(Path(run_dir) / METRICS_FILE)
 
 
 def _row_episode(line: str) -> float:

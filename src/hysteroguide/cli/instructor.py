@@ -96,7 +96,7 @@ def evaluate_cmd(
     if str(policy) != SCRIPTED_AGENT:
         _check_policy(policy, params)
 
-    from .._io import json_default, write_json, write_text
+    from .._io import json_default, write_json
     from ..evaluation.instructor_study import read_attempts, run_study, study_identity
     from ..report.instructor_study import write_study_report
 
@@ -109,9 +109,7 @@ def evaluate_cmd(
             fail(f"--resume: {out} was started with other {', '.join(differ)}; give the same options (nothing "
                  "was changed)")
         if (out / "attempts.jsonl").is_file():
-            done_rows = read_attempts(out / "attempts.jsonl")
-            # the log rewritten with its whole rows only, so that a torn last line does not swallow the next row
-            write_text(out / "attempts.jsonl", "".join(json.dumps(r, default=json_default) + "\n" for r in done_rows))
+            done_rows = read_attempts(out / "attempts.jsonl", repair=True)
         console.print(f"resuming {out}: {len(done_rows)} attempts already measured")
     else:
         out.mkdir(parents=True, exist_ok=True)

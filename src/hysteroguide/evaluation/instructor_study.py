@@ -321,16 +321,19 @@ def goals(arms: dict[str, Any]) -> dict[str, Any]:
     return out
 
 
-def _log_rows(path: str | Path | None, rows: list[dict[str, Any]]) -> None:
-    if path is None:
-        return
+def _attempt_line(row: dict[str, Any]) -> str:
     import json
 
     from .._io import json_default
 
+    return json.dumps(row, default=json_default) + "\n"
+
+
+def _log_rows(path: str | Path | None, rows: list[dict[str, Any]]) -> None:
+    if path is None:
+        return
     with open(path, "a") as fh:  # appended, one line per attempt (a log, not a result: results.json is atomic)
-        for r in rows:
-            fh.write(json.dumps(r, default=json_default) + "\n")
+        fh.writelines(_attempt_line(r) for r in rows)
 
 
 # --- the study -------------------------------------------------------------------------------------------------------
@@ -380,7 +383,7 @@ def run_study(config: StudyConfig, *, policy_path: str | Path, demos_root: str |
             done += len(res)
             if progress is not None:
                 progress(done, total, res[-1])
-    elif not jobs:
+    elif not jobs:  # every attempt measured before, or --summarise-only: no worker to start
         pass
     elif workers <= 1:
         _init_worker(*init)
@@ -452,16 +455,13 @@ def study_identity(config: StudyConfig, policy_path: str | Path, demos_root: str
             "anatomy": anatomy.to_dict()}
 
 
-def read_attempts(path: str | Path) -> list[dict[str, Any]]:
-    """The rows of an attempts log (JSON lines); a torn last line (the run stopped while writing it) is skipped."""
-    import json
+def read_attempts(path: str | Path, *, repair: bool = False) -> list[dict[str, Any]]:
+    """The rows of an attempts log (JSON lines); a torn last line (the run stopped while writing it) is skipped.
+    ``repair``: the log is rewritten (atomically) with its whole rows only, so that rows appended after it are
+    not swallowed by the torn line."""
+    from .._io import read_jsonl, write_text
 
-    rows = []
-    for line in Path(path).read_text().splitlines():
-        try:
-            r = json.loads(line)
-        except json.JSONDecodeError:
-            continue
-        if isinstance(r, dict) and {"index", "arm"} <= set(r):
-            rows.append(r)
+    rows = [r for r in read_jsonl(path) if isinstance(r, dict) and {"index", "arm"} <= set(r)]
+    if repair:
+        write_text(path, "".join(_attempt_line(r) for r in rows))
     return rows
