@@ -231,10 +231,16 @@ def test_the_bar_shows_the_haptic_device(device_server, page):
     sender.start()
     try:
         page.click("#btn-go")
-        page.wait_for_function("window.__hg.device && window.__hg.device.driving", timeout=60_000)
-        assert page.get_attribute("#device", "data-state") == "driving"
-        assert "driving" in page.inner_text("#device")
-        assert page.evaluate("window.__hg.lastHeader.input") == "device"
+        # the bar, its text and the frame's input read in the same task as the "driving" state they belong to (read
+        # one after the other, a later frame once said "stale" in between: fresh-clone run, 2026-12-21)
+        seen = page.wait_for_function(
+            "(() => { const d = window.__hg.device; if (!d || !d.driving) return false;"
+            " const el = document.getElementById('device');"
+            " return {state: el.getAttribute('data-state'), text: el.innerText,"
+            " input: window.__hg.lastHeader.input}; })()", timeout=60_000).json_value()
+        assert seen["state"] == "driving"
+        assert "driving" in seen["text"]
+        assert seen["input"] == "device"
     finally:
         stop.set()
         sender.join(timeout=5)
