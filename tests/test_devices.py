@@ -137,7 +137,9 @@ def test_stale_pose_stale_physics_and_instability_render_zero(loop):
     assert not f.any() and flags & FLAG_STALE_POSE
     _send(loop, 1, 10.06, position=(0.01, 0.0, 0.0))
     f, flags = loop.force(10.07, _snap(9.9, tool))  # the physics silent for 170 ms (timeout 100 ms)
-    assert not f.any() and flags & FLAG_STALE_PHYSICS
+    assert not f.any() and flags & FLAG_STALE_PHYSICS and not flags & FLAG_STALE_POSE
+    f, flags = loop.force(10.2, _snap(9.9, tool))  # both silent: both said (a fresh-clone CI run, 2026-12-21,
+    assert not f.any() and flags & FLAG_STALE_PHYSICS and flags & FLAG_STALE_POSE  # saw only the physics flag)
     f, flags = loop.force(10.07, _snap(10.07, tool, unstable=True))
     assert not f.any() and flags & FLAG_UNSTABLE
 

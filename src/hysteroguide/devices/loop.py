@@ -210,6 +210,9 @@ class ForceLoop:
         """The force on the hand (device frame, N) at ``now`` and the FORCE flags."""
         cfg, c = self.config, self.counters
         flags = 0
+        pose_stale = self._command is None or now - self._pose_rx > cfg.pose_timeout_s
+        if pose_stale:  # flagged whatever else zeroes the force: every flag says a condition that holds
+            flags |= FLAG_STALE_POSE
         if snap is not None:
             if snap.n_contacts > 0:
                 flags |= FLAG_CONTACT
@@ -224,9 +227,9 @@ class ForceLoop:
             self._scene = snap.scene
             self._engaged_at = now
             c.scenes += 1
-        if self._command is None or now - self._pose_rx > cfg.pose_timeout_s:
+        if pose_stale:
             c.stale_pose_ticks += 1
-            return np.zeros(3), flags | FLAG_STALE_POSE
+            return np.zeros(3), flags
         tau = min(max(now - snap.wall_time_s, 0.0), cfg.extrapolate_max_s)
         k, (hx, hy, hz) = self.scope.coupling_stiffness_n_m, self._hand_centre
         x, v = snap.centre_m, snap.velocity_m_s
