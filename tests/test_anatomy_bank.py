@@ -339,6 +339,21 @@ def test_the_expert_cohort_on_a_bank_split(tmp_path, small_params):
     (ref,) = run_cohort(bank[1], 1, 1, 0, workers=1)
     np.testing.assert_array_equal(stored[0].actions, ref.actions.astype(stored[0].actions.dtype))
     assert stored.env_settings["anatomy"]["flexion_angle_deg"] == bank[1].flexion_angle_deg
+    # the cohort as one set of demonstrations: every anatomy's transitions, in order, episode ids kept apart
+    from hysteroguide.experts.bank_cohort import bank_cohort_transitions
+
+    parts = [load_demos(out / f"anatomy_{i:03d}").transitions() for i in (0, 1)]
+    both = bank_cohort_transitions(out)
+    assert len(both) == len(parts[0]) + len(parts[1])
+    np.testing.assert_array_equal(both.actions, np.concatenate([parts[0].actions, parts[1].actions]))
+    np.testing.assert_array_equal(both.rewards, np.concatenate([parts[0].rewards, parts[1].rewards]))
+    assert not set(both.episode_ids[:len(parts[0])]) & set(both.episode_ids[len(parts[0]):])
+    tiny = ["--option", "schedule.pretrain_updates=10", "--option", "schedule.learning_starts=16",
+            "--option", "sac.batch_size=16", "--option", "schedule.buffer_size=5000",
+            "--option", "schedule.eval_every=0"]
+    r = CliRunner().invoke(app, ["train", "--anatomies", "validation", "--bank-size", "2", "--episodes", "1",
+                                 "--demos", str(out), "--out", str(tmp_path / "run"), *tiny, *COARSE])
+    assert r.exit_code == 0 and f"demos: {out}" in r.output, r.output
     # a policy beside that cohort, per stratum
     import torch
 
@@ -353,14 +368,27 @@ def test_the_expert_cohort_on_a_bank_split(tmp_path, small_params):
     policy = save_policy(tmp_path / "policy.pt", TanhGaussianPolicy(12, 5, (16, 16)), obs_dim=12, act_dim=5,
                          hidden_sizes=(16, 16), log_std_bounds=(-20.0, 2.0), env_settings=env_settings(env))
     ev = tmp_path / "eval"
-    r = CliRunner().invoke(app, ["evaluate", "--policy", str(policy), "--split", "validation", "--bank-size", "2",
-                                 "--episodes", "1", "--experts", str(out), "--out", str(ev), *COARSE])
+    r = CliRunner().invoke(app, ["evaluate", "--policy", str(policy), "--anatomies", "validation", "--bank-size",
+                                 "2", "--episodes-per-anatomy", "1", "--experts", str(out), "--out", str(ev), *COARSE])
     assert r.exit_code == 0, r.output
-    comparison = json.loads((ev / "summary.json").read_text())["comparison"]
+    summary = json.loads((ev / "summary.json").read_text())
+    comparison = summary["comparison"]
     assert comparison["left_out_impassable"] == report["impassable"]
     blocks = comparison["per_stratum"].values()
     assert sum(b["n_anatomies"] for b in blocks) == 2 - len(report["impassable"])
     assert all({"wins", "comparison", "agent", "experts"} <= set(b) for b in blocks)
+    # the contract's results.json: the same numbers, in the shape
+    results = json.loads((ev / "results.json").read_text())
+    assert results["agent"]["success_rate"] == summary["overall"]["success_rate"]
+    assert results["episodes_per_anatomy"] == 1 and results["left_out_impassable"] == report["impassable"]
+    for name, block in summary["per_stratum"].items():
+        mine = results["strata"][name]
+        assert mine["success_rate"] == block["success_rate"] and mine["n_anatomies"] == block["n_anatomies"]
+        assert mine["agent"]["max_force_N"] == block["max_force_N"]
+        if name in comparison["per_stratum"]:
+            versus = comparison["per_stratum"][name]
+            assert mine["wins"] == versus["wins"] and mine["experts"]["integral_force_Ns"] == versus["experts"][
+                "integral_force_Ns"]
     r = CliRunner().invoke(app, ["evaluate", "--policy", str(policy), "--split", "validation", "--bank-size", "2",
                                  "--experts", str(tmp_path), "--out", str(tmp_path / "ev2"), *COARSE])
     assert r.exit_code == 2 and "bank_cohort.json" in r.output and not (tmp_path / "ev2").exists()

@@ -90,7 +90,7 @@ def demos_generate(
 def _generate_on_split(out: Path, split: str, experts: int, trials: int, seed: int, set_: list[str] | None,
                        bank_size: int | None, workers: int, address: str | None, json_path: Path | None) -> None:
     from .._io import write_json
-    from ..experts.bank_cohort import run_bank_cohort, write_bank_cohort
+    from ..experts.bank_cohort import REPORT_FILE, run_bank_cohort, write_bank_cohort
 
     spec, built = read_bank_split("--split", split, set_, bank_size)
     if out.exists() and (not out.is_dir() or any(out.iterdir())):
@@ -107,7 +107,7 @@ def _generate_on_split(out: Path, split: str, experts: int, trials: int, seed: i
     out = prepare_out(out)
     report = {"split": split, "bank": spec.tag, "experts": experts, "trials": trials, "seed": seed,
               **write_bank_cohort(out, labels, anatomies, episodes)}
-    write_json(out / "bank_cohort.json", report)
+    write_json(out / REPORT_FILE, report)
     if json_path is not None:
         write_json(json_path, report)
     table = Table("stratum", "anatomies", "expert success", "impassable", title=f"Expert cohort on the {split} split")

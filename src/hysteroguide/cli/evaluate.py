@@ -74,7 +74,9 @@ def play(
 def evaluate(
     policy: Annotated[Path, typer.Option(help="A trained policy file (RUN_DIR/policy.pt).")],
     out: OutOpt,
-    episodes: Annotated[int, typer.Option(help="Evaluation episodes (the paper: 50).")] = 50,
+    episodes: Annotated[int, typer.Option("--episodes", "--episodes-per-anatomy",
+                                          help="Evaluation episodes (the paper: 50); with --anatomies, the starts "
+                                               "on each anatomy.")] = 50,
     seed: Annotated[int, typer.Option(help="Evaluation seed (episode starts).")] = 0,
     experts: Annotated[Path | None, typer.Option(help="Expert dataset to compare with ('demos generate --out').")]
     = None,
@@ -83,9 +85,11 @@ def evaluate(
     set_: SetOpt = None,
     workers: EpisodeWorkersOpt = 0,
     address: AddressOpt = None,
-    split: Annotated[str | None, typer.Option(help="Evaluate on every anatomy of a built bank split (train, "
-                                                   "validation or test), --episodes starts each; per stratum. "
-                                                   "--set names the bank's mesh fields, as when it was built.")]
+    split: Annotated[str | None, typer.Option("--anatomies", "--split",
+                                              help="Evaluate on every anatomy of a built bank split (train, "
+                                                   "validation or test), --episodes-per-anatomy starts each; per "
+                                                   "stratum, into results.json. --set names the bank's mesh fields, "
+                                                   "as when it was built.")]
     = None,
     bank_size: Annotated[int | None, typer.Option(hidden=True, help="The split's size when built with --size.")]
     = None,
@@ -96,7 +100,7 @@ def evaluate(
     check_address(address)
     if split is not None:
         if anatomy is not None:
-            fail("--split evaluates on the bank's anatomies: it takes no --anatomy")
+            fail("--anatomies evaluates on the bank's anatomies: it takes no --anatomy")
         return _evaluate_split(policy, out, split, episodes, seed, set_, bank_size, workers, address, json_path,
                                experts)
     expert_metrics = None
@@ -135,14 +139,16 @@ def _evaluate_split(policy: Path, out: Path, split: str, episodes: int, seed: in
     import torch
 
     from .._io import write_json
-    from ..evaluation.bank import evaluate_on_bank
+    from ..evaluation.bank import bank_results, evaluate_on_bank
 
     torch.set_num_threads(1)
     if not 1 <= episodes <= 10_000:
         fail(f"--episodes {episodes} must be in [1, 10000]")
-    spec, built = read_bank_split("--split", split, set_, bank_size)
-    if experts is not None and not (experts / "bank_cohort.json").is_file():
-        fail(f"--experts {experts}: no bank_cohort.json (with --split, a 'demos generate --split {split} --out DIR' "
+    spec, built = read_bank_split("--anatomies", split, set_, bank_size)
+    from ..experts.bank_cohort import is_bank_cohort
+
+    if experts is not None and not is_bank_cohort(experts):
+        fail(f"--experts {experts}: no bank_cohort.json (with --anatomies, a 'demos generate --split {split} --out DIR' "
              f"folder)")
     pol, _ = _load_policy_env(policy, None)
     with rollouts(address, workers) as mapper, progress_bar() as bar:
@@ -169,6 +175,8 @@ def _evaluate_split(policy: Path, out: Path, split: str, episodes: int, seed: in
         if comparison["left_out_impassable"]:
             console.print(f"left out (impassable for the experts): {comparison['left_out_impassable']}")
     write_json(out / "summary.json", summary)
+    write_json(out / "results.json", {"policy": str(policy), "split": split, "bank": spec.tag,
+                                      **bank_results(summary, comparison)})
     if json_path is not None:
         write_json(json_path, summary)
     table = Table("stratum", "anatomies", "success", "F_max (N)", "t_e (s)", "F_i (N·s)", "F_FFT",
@@ -179,7 +187,7 @@ def _evaluate_split(policy: Path, out: Path, split: str, episodes: int, seed: in
                       *(f"{block[k]['median']:.2f} ± {block[k]['sd']:.2f}" for k in
                         ("max_force_N", "execution_time_s", "integral_force_Ns", "force_fft")))
     console.print(table)
-    console.print(f"wrote summary.json (per stratum and per anatomy) and anatomy_NNN/ to {out}/")
+    console.print(f"wrote results.json (per stratum), summary.json (and per anatomy) and anatomy_NNN/ to {out}/")
 
 
 def _load_policy_env(policy: Path, params: AnatomyParams | None):

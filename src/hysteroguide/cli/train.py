@@ -28,8 +28,9 @@ def train(
                                                      "fast-user (fast on the endoscope image, pose, force).")] = "fast",
     episodes: Annotated[int | None, typer.Option(help="Training episodes (default: the preset's).")] = None,
     seed: Annotated[int, typer.Option(help="Run seed (weights, exploration, episode starts).")] = 0,
-    demos: Annotated[Path | None, typer.Option(help="Demo dataset folder ('demos generate --out'); default: the "
-                                                    "synthetic cohort, generated once and cached.")] = None,
+    demos: Annotated[Path | None, typer.Option(help="Demo dataset folder ('demos generate --out'), or with "
+                                                    "--anatomies a bank cohort ('demos generate --split'); default: "
+                                                    "the synthetic cohort, generated once and cached.")] = None,
     resume: Annotated[bool, typer.Option("--resume", help="Continue the run in --out from its checkpoint.")] = False,
     config: Annotated[Path | None, typer.Option(help="TOML file with \\[sac] and \\[schedule] tables.")] = None,
     option: Annotated[list[str] | None, typer.Option("--option", help="Override one setting, e.g. --option "
@@ -83,8 +84,8 @@ def train(
         params = load_params(anatomy, set_)
     if not resume and out.exists() and (not out.is_dir() or any(out.iterdir())):
         fail(f"--out {out}: already holds files; pass --resume to continue that run or choose a new folder")
-    # over a bank, the demonstrations are the default anatomy's cohort (or --demos): the cohort across the bank's
-    # anatomies is not built yet (issue 14); the observation is relative to each canal, so they still apply
+    # over a bank, the demonstrations are the default anatomy's cohort, or --demos: one dataset or a bank cohort
+    # ('demos generate --split': every anatomy's trials); the observation is relative to each canal, so either applies
     demo_params = AnatomyParams() if anatomies is not None else params
     user = cfg.sac.observation == "user"
     transitions, demos_root = (_demos_for(demos, demo_params, cfg.sac.image_px if user else None)
@@ -159,6 +160,13 @@ def _demos_for(demos: Path | None, params: AnatomyParams, image_px: int | None =
                 root = default_demos(params, progress=lambda ep: bar.update(task, advance=1))
         demos = root
     try:
+        from ..experts.bank_cohort import bank_cohort_transitions, is_bank_cohort
+
+        if is_bank_cohort(demos):  # a 'demos generate --split' folder: every anatomy's trials as one set
+            if image_px is not None:
+                fail(f"--demos {demos}: a bank cohort has no camera replay yet; the user observation learns from "
+                     f"one dataset ('demos generate --out')")
+            return bank_cohort_transitions(demos), demos
         loaded = load_demos(demos)
         if image_px is None:
             return loaded.transitions(), demos

@@ -70,11 +70,12 @@ def compare_on_bank(entries: Sequence[BankEntry], evaluations: Sequence[Evaluati
     --split``: ``experts_root/anatomy_NNN`` and ``bank_cohort.json``), leaving out the anatomies that report
     calls impassable (no expert trial reached the cavity) -- named in the result, never dropped silently."""
     from ..datasets import load_demos
+    from ..experts.bank_cohort import REPORT_FILE
     from ..metrics import attempt_metrics
     from .compare import compare_cohorts
 
     root = Path(experts_root)
-    report_path = root / "bank_cohort.json"
+    report_path = root / REPORT_FILE
     try:
         report = json.loads(report_path.read_text())
     except (FileNotFoundError, json.JSONDecodeError) as exc:
@@ -96,3 +97,31 @@ def compare_on_bank(entries: Sequence[BankEntry], evaluations: Sequence[Evaluati
                    for t in load_demos(root / f"anatomy_{e.index:03d}").trajectories()]
         out["per_stratum"][stratum] = {"n_anatomies": len(mine), **compare_cohorts(agent, experts)}
     return out
+
+
+def bank_results(summary: dict[str, Any], comparison: dict[str, Any] | None) -> dict[str, Any]:
+    """The contract's ``results.json`` from :func:`evaluate_on_bank`'s summary and :func:`compare_on_bank`'s
+    comparison: ``agent`` (success and the four metrics over the split), ``strata.<name>`` (``n_anatomies``,
+    ``success_rate``, ``agent``; with experts also ``experts``, ``wins`` and the per-metric ``comparison``, on the
+    stratum's anatomies less the impassable ones) and ``left_out_impassable``."""
+    from ..metrics.attempt import PAPER_METRICS
+
+    def four(block: dict[str, Any]) -> dict[str, Any]:
+        return {k: block[k] for k in PAPER_METRICS}
+
+    overall = summary["overall"]
+    strata: dict[str, Any] = {}
+    for name, block in summary["per_stratum"].items():
+        strata[name] = {"n_anatomies": block["n_anatomies"], "success_rate": block["success_rate"],
+                        "agent": four(block)}
+        versus = (comparison or {}).get("per_stratum", {}).get(name)
+        if versus is not None:
+            strata[name].update({"n_anatomies_compared": versus["n_anatomies"], "experts": four(versus["experts"]),
+                                 "experts_success_rate": versus["experts"]["success_rate"],
+                                 "wins": versus["wins"], "comparison": versus["comparison"]})
+    return {"n_anatomies": summary["n_anatomies"], "episodes_per_anatomy": summary["episodes_per_anatomy"],
+            "seed": summary["seed"],
+            "agent": {"success_rate": overall["success_rate"], "n_trials": overall["n_trials"], **four(overall)},
+            "strata": strata,
+            "experts": None if comparison is None else comparison["experts"],
+            "left_out_impassable": [] if comparison is None else comparison["left_out_impassable"]}

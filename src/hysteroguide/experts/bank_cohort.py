@@ -20,11 +20,13 @@ from pathlib import Path
 from typing import Any
 
 from ..anatomy import AnatomyParams
-from ..datasets import DEFAULT_DATASET_ID, DemoDataset, RecordedEpisode
+from ..datasets import DEFAULT_DATASET_ID, DatasetError, DemoDataset, RecordedEpisode, Transitions, load_demos
 from ..envs.cervical_passage import CervicalPassageEnv
 from .cohort import EXPERTS
 from .generate import cohort_report
 from .trials import Mapper, _worker_trial, expert_config
+
+REPORT_FILE = "bank_cohort.json"
 
 
 def run_bank_cohort(anatomies: Sequence[AnatomyParams], n_experts: int, n_trials: int, seed: int, *,
@@ -88,3 +90,30 @@ def write_bank_cohort(root: str | Path, labels: Sequence[dict[str, Any]], anatom
                     "per-stratum comparison with an agent",
             "n_anatomies": len(rows), "per_stratum": strata, "per_anatomy": rows,
             "impassable": [r["index"] for r in rows if r["impassable"]]}
+
+
+def is_bank_cohort(root: str | Path) -> bool:
+    """Whether ``root`` is a ``demos generate --split`` folder (its report beside one dataset per anatomy)."""
+    return (Path(root) / REPORT_FILE).is_file()
+
+
+def bank_cohort_transitions(root: str | Path) -> Transitions:
+    """The transitions of every anatomy's dataset of a bank cohort, in anatomy order, as one set (episode ids made
+    unique across the datasets): what ``train --anatomies`` learns from with ``--demos`` = such a folder."""
+    import json
+
+    import numpy as np
+
+    root = Path(root)
+    try:
+        report = json.loads((root / REPORT_FILE).read_text())
+        indices = [int(row["index"]) for row in report["per_anatomy"]]
+    except (OSError, ValueError, KeyError, TypeError) as exc:
+        raise DatasetError(f"{root / REPORT_FILE}: not a bank cohort report ({exc})") from None
+    if not indices:
+        raise DatasetError(f"{root / REPORT_FILE}: the cohort holds no anatomy")
+    parts = [load_demos(root / f"anatomy_{i:03d}").transitions() for i in indices]
+    offsets = np.cumsum([0] + [int(p.episode_ids.max()) + 1 if len(p) else 0 for p in parts[:-1]])
+    return Transitions(*(np.concatenate([getattr(p, f) for p in parts]) for f in (
+        "observations", "actions", "rewards", "next_observations", "terminations", "truncations")),
+        episode_ids=np.concatenate([p.episode_ids + off for p, off in zip(parts, offsets, strict=True)]))
