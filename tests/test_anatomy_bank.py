@@ -353,7 +353,7 @@ def test_the_expert_cohort_on_a_bank_split(tmp_path, small_params):
             "--option", "schedule.eval_every=0"]
     r = CliRunner().invoke(app, ["train", "--anatomies", "validation", "--bank-size", "2", "--episodes", "1",
                                  "--demos", str(out), "--out", str(tmp_path / "run"), *tiny, *COARSE])
-    assert r.exit_code == 0 and f"demos: {out}" in r.output, r.output
+    assert r.exit_code == 0 and f"demos:{out}" in "".join(r.output.split()), r.output  # rich wraps long paths
     # a policy beside that cohort, per stratum
     import torch
 
