@@ -163,9 +163,12 @@ def test_a_scripted_trial_ends_with_its_assessment(server, page):
     rows = page.locator("#end-screen table.metrics tr").count()
     assert rows >= 8  # header + the seven assessed metrics
     # holding "advance" for the 3 s trial ends it at the time limit or, on the rate-stiffened viscoelastic tissue,
-    # at the unsafe-force stop: either way the end screen names the outcome
+    # at the unsafe-force stop or a false passage (a fresh-clone run, 2026-12-21): whichever, the end screen names
+    # the outcome the server ended the trial with
     title = page.inner_text("#end-title")
-    assert "time limit" in title or "unsafe force" in title, title
+    end = page.evaluate("({o: window.__hg.lastTrialEnd.outcome, t: window.__hg.lastTrialEnd.trial})")
+    assert end["o"] in ("time_limit", "unsafe_force", "false_passage", "perforation"), end
+    assert title == f"Trial {end['t']}: {end['o'].replace('_', ' ')}", (title, end)
     _shot(page, "trainer-assessment")
 
 
