@@ -148,8 +148,8 @@ def _evaluate_split(policy: Path, out: Path, split: str, episodes: int, seed: in
     from ..experts.bank_cohort import is_bank_cohort
 
     if experts is not None and not is_bank_cohort(experts):
-        fail(f"--experts {experts}: no bank_cohort.json (with --anatomies, a 'demos generate --split {split} --out DIR' "
-             f"folder)")
+        fail(f"--experts {experts}: no bank_cohort.json (with --anatomies, a 'demos generate --split {split} "
+             f"--out DIR' folder)")
     pol, _ = _load_policy_env(policy, None)
     with rollouts(address, workers) as mapper, progress_bar() as bar:
         task = bar.add_task(f"{split} anatomies × {episodes} starts", total=episodes * len(built.entries))
