@@ -140,13 +140,12 @@ def _evaluate_split(policy: Path, out: Path, split: str, episodes: int, seed: in
 
     from .._io import write_json
     from ..evaluation.bank import bank_results, evaluate_on_bank
+    from ..experts.bank_cohort import is_bank_cohort
 
     torch.set_num_threads(1)
     if not 1 <= episodes <= 10_000:
         fail(f"--episodes {episodes} must be in [1, 10000]")
     spec, built = read_bank_split("--anatomies", split, set_, bank_size)
-    from ..experts.bank_cohort import is_bank_cohort
-
     if experts is not None and not is_bank_cohort(experts):
         fail(f"--experts {experts}: no bank_cohort.json (with --anatomies, a 'demos generate --split {split} "
              f"--out DIR' folder)")

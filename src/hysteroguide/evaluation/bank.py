@@ -7,7 +7,6 @@ seeded by (seed, anatomy index), so a rerun (or the same anatomy in another orde
 
 from __future__ import annotations
 
-import json
 from collections.abc import Callable, Sequence
 from pathlib import Path
 from typing import Any
@@ -70,17 +69,13 @@ def compare_on_bank(entries: Sequence[BankEntry], evaluations: Sequence[Evaluati
     --split``: ``experts_root/anatomy_NNN`` and ``bank_cohort.json``), leaving out the anatomies that report
     calls impassable (no expert trial reached the cavity) -- named in the result, never dropped silently."""
     from ..datasets import load_demos
-    from ..experts.bank_cohort import REPORT_FILE
+    from ..experts.bank_cohort import REPORT_FILE, read_report
     from ..metrics import attempt_metrics
     from .compare import compare_cohorts
 
     root = Path(experts_root)
     report_path = root / REPORT_FILE
-    try:
-        report = json.loads(report_path.read_text())
-    except (FileNotFoundError, json.JSONDecodeError) as exc:
-        raise ValueError(f"{report_path}: not a bank cohort ('demos generate --split ... --out {root}'): "
-                         f"{exc}") from None
+    report = read_report(root)
     impassable = set(report.get("impassable", []))
     have = {row["index"] for row in report.get("per_anatomy", [])}
     missing = sorted(e.index for e in entries if e.index not in have)

@@ -97,18 +97,31 @@ def is_bank_cohort(root: str | Path) -> bool:
     return (Path(root) / REPORT_FILE).is_file()
 
 
+def read_report(root: str | Path) -> dict[str, Any]:
+    """A bank cohort's report (``root/bank_cohort.json``); a missing or unreadable one is a one-line
+    :class:`DatasetError`."""
+    import json
+
+    path = Path(root) / REPORT_FILE
+    try:
+        report = json.loads(path.read_text())
+    except (OSError, ValueError) as exc:
+        raise DatasetError(f"{path}: not a bank cohort ('demos generate --split ... --out {root}'): {exc}") from None
+    if not isinstance(report, dict):
+        raise DatasetError(f"{path}: not a bank cohort report (a JSON object expected)")
+    return report
+
+
 def bank_cohort_transitions(root: str | Path) -> Transitions:
     """The transitions of every anatomy's dataset of a bank cohort, in anatomy order, as one set (episode ids made
     unique across the datasets): what ``train --anatomies`` learns from with ``--demos`` = such a folder."""
-    import json
-
     import numpy as np
 
     root = Path(root)
+    report = read_report(root)
     try:
-        report = json.loads((root / REPORT_FILE).read_text())
         indices = [int(row["index"]) for row in report["per_anatomy"]]
-    except (OSError, ValueError, KeyError, TypeError) as exc:
+    except (KeyError, TypeError, ValueError) as exc:
         raise DatasetError(f"{root / REPORT_FILE}: not a bank cohort report ({exc})") from None
     if not indices:
         raise DatasetError(f"{root / REPORT_FILE}: the cohort holds no anatomy")
