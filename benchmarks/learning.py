@@ -4,14 +4,19 @@ curves over seeds for our presets beside the Stable-Baselines3 peer.
     python benchmarks/learning.py [--episodes 40] [--eval-every 5] [--eval-episodes 5] [--json FILE]
         [--variants fast,no_layernorm,...] [--demos DIR]
     python benchmarks/learning.py --presets fast,paper,sb3 --seeds 3 --episodes 300 [--eval-every 10]
-        [--eval-episodes 5] [--json FILE] [--plot docs/learning-curves.png] [--demos DIR]
+        [--eval-episodes 5] [--json FILE] [--plot docs/learning-curves.png] [--demos DIR] [--workers N] [--keep DIR]
+    python benchmarks/learning.py --runs RUN_DIR [RUN_DIR ...] [--json FILE] [--plot FILE]
 
 **Seeds mode** (``--presets``; issue 13's contract): each learner (a preset of ``hysteroguide.agents.PRESETS``
 without its stopping rule, or ``sb3``: :func:`hysteroguide.experiments.learning.run_sb3`) on seeds 0 … N−1, one
-after the other in this process; per learner and seed the evaluation curve, every training episode's success,
-the episodes to the first perfect evaluation and the wall time; over seeds the mean with a bootstrap 95 % band,
-the interquartile mean and the 20-episode windows of training success
-(:func:`hysteroguide.experiments.learning.summarise`). The JSON holds all of it; ``--plot`` draws the curves.
+after the other in this process, or ``--workers N`` side by side (one process and one torch thread each; the
+curves are the same, the wall times are each run's own); ``--keep DIR`` keeps our presets' run folders;
+``--runs`` summarises run folders trained elsewhere (``hysteroguide train --option
+schedule.stop_after_perfect_evals=0 --seed S``, finished or not: the curve is what they hold). Per learner and
+seed the evaluation curve, every training episode's success, the episodes to the first perfect evaluation and the
+wall time; over seeds the mean with a bootstrap 95 % band, the interquartile mean and the 20-episode windows of
+training success (:func:`hysteroguide.experiments.learning.summarise`). The JSON holds all of it; ``--plot``
+draws the curves.
 
 **Variants mode** (``--variants``, the default):
 
@@ -55,14 +60,46 @@ VARIANTS = {
 }
 
 
-def seeds_mode(args: argparse.Namespace) -> int:
-    from hysteroguide.experiments.learning import SB3, run_preset, run_sb3, summarise
+def _train_seed(learner: str, seed: int, common: dict, demos_dir: Path | None, run_dir: Path | None):
+    """One learner on one seed (in this process or a worker's): its SeedCurve."""
+    from hysteroguide.experiments.learning import SB3, run_preset, run_sb3
 
+    torch.set_num_threads(1)
+    demos = load_demos(demos_dir or default_demos()).transitions()
+    if learner == SB3:
+        c = run_sb3(seed, pretrain_updates=FAST.schedule.pretrain_updates, demos=demos,
+                    env_factory=CervicalPassageEnv, **common)
+    elif run_dir is not None:
+        c = run_preset(learner, seed, run_dir=run_dir, demos=demos, env_factory=CervicalPassageEnv, **common)
+    else:
+        with tempfile.TemporaryDirectory() as tmp:
+            c = run_preset(learner, seed, run_dir=Path(tmp) / "run", demos=demos, env_factory=CervicalPassageEnv,
+                           **common)
+    print(f"{learner:8s} seed {seed}: first 5/5 at {c.first_perfect!s:>5s} | final eval "
+          f"{100 * (c.eval_success[-1] if c.eval_success else 0):3.0f} % | train successes "
+          f"{sum(c.train_success)}/{len(c.train_success)} | {c.wall_s:.0f} s", flush=True)
+    return c
+
+
+def seeds_mode(args: argparse.Namespace) -> int:
+    from hysteroguide.experiments.learning import SB3, curve_from_run
+
+    if args.runs:  # summarise run folders trained elsewhere (e.g. one `hysteroguide train` per seed, side by side)
+        try:
+            curves = [curve_from_run(d) for d in args.runs]
+        except (ValueError, OSError) as exc:
+            print(f"error: --runs: {exc}", file=sys.stderr)
+            return 2
+        args.presets = ",".join(dict.fromkeys(c.learner for c in curves))
+        args.seeds = max(sum(c.learner == learner for c in curves) for learner in args.presets.split(","))
+        args.episodes = max(len(c.train_success) for c in curves)  # the longest run so far (each curve has its own)
+        args.eval_every = args.eval_episodes = None  # as each run's config.toml says
+        return _report(args, curves)
     learners = [p for p in args.presets.split(",") if p]
     unknown = [p for p in learners if p != SB3 and p not in PRESETS]
-    if unknown or not learners or args.seeds < 1:
+    if unknown or not learners or args.seeds < 1 or args.workers < 1:
         print(f"error: --presets {args.presets!r}: allowed are {', '.join([*PRESETS, SB3])}" if unknown or not learners
-              else "error: --seeds must be >= 1", file=sys.stderr)
+              else "error: --seeds and --workers must be >= 1", file=sys.stderr)
         return 2
     if SB3 in learners:
         try:
@@ -70,22 +107,30 @@ def seeds_mode(args: argparse.Namespace) -> int:
         except ImportError:
             print("error: --presets sb3 needs stable-baselines3 (pip install stable-baselines3)", file=sys.stderr)
             return 2
-    torch.set_num_threads(1)
-    demos = load_demos(args.demos or default_demos()).transitions()
-    common = {"episodes": args.episodes, "eval_every": args.eval_every, "eval_episodes": args.eval_episodes,
-              "demos": demos, "env_factory": CervicalPassageEnv}
-    curves = []
-    for learner in learners:
-        for seed in range(args.seeds):
-            if learner == SB3:
-                c = run_sb3(seed, pretrain_updates=FAST.schedule.pretrain_updates, **common)
-            else:
-                with tempfile.TemporaryDirectory() as tmp:
-                    c = run_preset(learner, seed, run_dir=Path(tmp) / "run", **common)
-            curves.append(c)
-            print(f"{learner:8s} seed {seed}: first 5/5 at {c.first_perfect!s:>5s} | final eval "
-                  f"{100 * (c.eval_success[-1] if c.eval_success else 0):3.0f} % | train successes "
-                  f"{sum(c.train_success)}/{len(c.train_success)} | {c.wall_s:.0f} s", flush=True)
+    if args.keep is not None:
+        taken = [args.keep / f"{lr}-seed{s}" for lr in learners if lr != SB3 for s in range(args.seeds)]
+        taken = [d for d in taken if d.exists()]
+        if taken:
+            print(f"error: --keep: {taken[0]} exists; choose an empty folder (nothing is overwritten)",
+                  file=sys.stderr)
+            return 2
+    common = {"episodes": args.episodes, "eval_every": args.eval_every, "eval_episodes": args.eval_episodes}
+    jobs = [(lr, s, common, args.demos, None if args.keep is None or lr == SB3 else args.keep / f"{lr}-seed{s}")
+            for lr in learners for s in range(args.seeds)]
+    if args.workers == 1:
+        curves = [_train_seed(*job) for job in jobs]
+    else:  # one process per (learner, seed), one torch thread each; the curves in the order of the jobs
+        import multiprocessing
+        from concurrent.futures import ProcessPoolExecutor
+
+        with ProcessPoolExecutor(args.workers, mp_context=multiprocessing.get_context("spawn")) as pool:
+            curves = list(pool.map(_train_seed, *zip(*jobs, strict=True)))
+    return _report(args, curves)
+
+
+def _report(args: argparse.Namespace, curves: list) -> int:
+    from hysteroguide.experiments.learning import summarise
+
     summary = summarise(curves)
     print(f"{'learner':8s} {'seeds':>5s} {'first 5/5 (median)':>19s} {'reached':>8s} {'final IQM':>9s} "
           f"{'stable':>6s} {'wall (median)':>13s}")
@@ -118,13 +163,18 @@ def main() -> int:
     ap.add_argument("--presets", default=None, help="seeds mode: learners, e.g. fast,paper,sb3")
     ap.add_argument("--seeds", type=int, default=3, help="seeds mode: seeds 0 … N-1 per learner")
     ap.add_argument("--plot", type=Path, default=None, help="seeds mode: the learning-curve figure")
+    ap.add_argument("--workers", type=int, default=1, help="seeds mode: runs side by side, one process each")
+    ap.add_argument("--keep", type=Path, default=None, help="seeds mode: keep our presets' run folders here "
+                    "(LEARNER-seedS each; default: temporary)")
+    ap.add_argument("--runs", type=Path, nargs="+", default=None, help="seeds mode: summarise these finished "
+                    "(or unfinished) run folders instead of training; learner = each run's preset")
     ap.add_argument("--demos", type=Path)
     ap.add_argument("--json", type=Path)
     args = ap.parse_args()
     if args.episodes < 1 or args.eval_every < 1 or args.eval_episodes < 1:
         print("error: --episodes, --eval-every and --eval-episodes must be >= 1", file=sys.stderr)
         return 2
-    if args.presets is not None:
+    if args.presets is not None or args.runs:
         return seeds_mode(args)
     names = [v for v in args.variants.split(",") if v]
     unknown = [v for v in names if v not in VARIANTS]

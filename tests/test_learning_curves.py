@@ -80,3 +80,14 @@ def test_each_learner_gives_a_curve_on_a_tiny_run(small_params, small_demos, tmp
         assert all(0.0 <= s <= 1.0 for s in c.eval_success) and c.wall_s > c.eval_s > 0
         assert c.to_dict()["first_perfect"] == c.first_perfect
     assert peer.learner == "sb3" and ours.learner == "fast" and (tmp_path / "run" / "metrics.jsonl").is_file()
+    # the same curve read back from the run folder (how seeds trained side by side are summarised)
+    from hysteroguide.experiments.learning import curve_from_run
+
+    back = curve_from_run(tmp_path / "run")
+    assert (back.learner, back.seed) == ("fast", 0)
+    assert (back.eval_at, back.eval_success, back.train_success) == (ours.eval_at, ours.eval_success,
+                                                                     ours.train_success)
+    assert back.eval_s == pytest.approx(ours.eval_s) and 0 < back.wall_s <= ours.wall_s
+    assert curve_from_run(tmp_path / "run", learner="fast-seed").learner == "fast-seed"
+    with pytest.raises(ValueError, match="not a training run folder"):
+        curve_from_run(tmp_path)

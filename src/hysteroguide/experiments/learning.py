@@ -102,15 +102,32 @@ def run_preset(preset: str, seed: int, *, episodes: int, eval_every: int, eval_e
                env_factory: Callable[[], Any], run_dir: str | Path, overrides: dict[str, Any] | None = None
                ) -> SeedCurve:
     """Our preset ``preset`` (its stopping rule off), seed ``seed``, in ``run_dir`` (an ordinary run folder)."""
-    from ..agents import PRESETS, Trainer, read_metrics
+    from ..agents import PRESETS, Trainer
 
     cfg = PRESETS[preset].replace(**{"schedule.episodes": episodes, "schedule.eval_every": eval_every,
                                      "schedule.eval_episodes": eval_episodes, "schedule.stop_after_perfect_evals": 0,
                                      "schedule.seed": seed, **(overrides or {})})
     t0 = time.perf_counter()
     Trainer(cfg, Path(run_dir), env_factory(), demos=demos, eval_env=env_factory(), tensorboard=False).run()
-    wall = time.perf_counter() - t0
-    curve = SeedCurve(preset, seed, wall_s=wall)
+    curve = curve_from_run(run_dir, learner=preset)
+    curve.wall_s = time.perf_counter() - t0
+    return curve
+
+
+def curve_from_run(run_dir: str | Path, learner: str | None = None) -> SeedCurve:
+    """The :class:`SeedCurve` of an ordinary run folder (``hysteroguide train --out DIR``, finished or not): every
+    training episode's success and every evaluation in its ``metrics.jsonl``, the learner (default: the run's
+    preset) and seed from its ``config.toml``, the wall time from its last ``time/elapsed_s``. Runs of several seeds
+    trained side by side (one process each) are summarised this way."""
+    from ..agents import read_metrics
+    from ..agents.config import ConfigError, config_from_toml
+
+    run_dir = Path(run_dir)
+    try:
+        cfg = config_from_toml(run_dir / "config.toml")
+    except ConfigError as exc:
+        raise ValueError(f"{run_dir}: not a training run folder ({exc})") from None
+    curve = SeedCurve(learner or cfg.preset, cfg.schedule.seed)
     for r in read_metrics(run_dir):
         if "rollout/success" in r:
             curve.train_success.append(bool(r["rollout/success"]))
@@ -118,6 +135,8 @@ def run_preset(preset: str, seed: int, *, episodes: int, eval_every: int, eval_e
             curve.eval_at.append(int(r["episode"]))
             curve.eval_success.append(float(r["eval/success_rate"]))
             curve.eval_s += float(r.get("time/eval_s", 0.0))
+        if "time/elapsed_s" in r:  # the time since the start, earlier evaluations included, this row's not
+            curve.wall_s = float(r["time/elapsed_s"]) + float(r.get("time/eval_s", 0.0))
     return curve
 
 
@@ -187,4 +206,5 @@ def run_sb3(seed: int, *, episodes: int, eval_every: int, eval_episodes: int, de
     return curve
 
 
-__all__ = ["SB3", "SeedCurve", "add_demos", "run_preset", "run_sb3", "sb3_model", "summarise", "window_success"]
+__all__ = ["SB3", "SeedCurve", "add_demos", "curve_from_run", "run_preset", "run_sb3", "sb3_model", "summarise",
+           "window_success"]
