@@ -300,6 +300,20 @@ def test_training_over_a_bank_split_draws_its_anatomies(tmp_path, small_params, 
     r = CliRunner().invoke(app, ["train", "--anatomies", "test", "--out", str(tmp_path / "x"), "--demos", str(root),
                                  *COARSE])
     assert r.exit_code == 2 and "not built yet" in r.output and not (tmp_path / "x").exists()
+    # evaluating on another split than the training one (the kept policy chosen there)
+    evaluated = [*tiny[:-1], "schedule.eval_every=1", "--option", "schedule.eval_episodes=2"]
+    r = CliRunner().invoke(app, ["train", "--anatomies", "validation", "--eval-anatomies", "validation",
+                                 "--bank-size", "2", "--episodes", "1", "--demos", str(root),
+                                 "--out", str(tmp_path / "ev-run"), *evaluated, *COARSE])
+    assert r.exit_code == 0, r.output
+    assert "on 2 starts over" in r.output and "validation" in r.output
+    rows = [json.loads(line) for line in (tmp_path / "ev-run" / "metrics.jsonl").read_text().splitlines()]
+    assert [row["episode"] for row in rows if "eval/success_rate" in row] == [1]
+    for args, message in ((["--eval-anatomies", "test"], "--eval-anatomies"),
+                          (["--eval-anatomies", "validation", *tiny], "schedule.eval_every")):
+        r = CliRunner().invoke(app, ["train", "--anatomies", "validation", "--bank-size", "2", "--demos", str(root),
+                                     "--out", str(tmp_path / "y"), *args, *COARSE])
+        assert r.exit_code == 2 and message in r.output and not (tmp_path / "y").exists(), r.output
     # the policy on every anatomy of the split, per stratum
     ev = tmp_path / "eval"
     r = CliRunner().invoke(app, ["evaluate", "--policy", str(out / "policy.pt"), "--split", "validation",

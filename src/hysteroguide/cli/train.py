@@ -42,6 +42,10 @@ def train(
                                                        "episode on one of its anatomies, drawn at reset. --set "
                                                        "names the bank's mesh fields, as when it was built.")]
     = None,
+    eval_anatomies: Annotated[str | None, typer.Option(help="Evaluate (and keep the best policy) over this split of "
+                                                            "the anatomy bank instead of the training env, e.g. "
+                                                            "--anatomies train --eval-anatomies validation.")]
+    = None,
     bank_size: Annotated[int | None, typer.Option(hidden=True, help="The split's size when built with --size.")]
     = None,
 ) -> None:
@@ -78,10 +82,15 @@ def train(
     if anatomies is not None:
         if anatomy is not None:
             fail("--anatomies and --anatomy: give one (a bank split, or one anatomy)")
-        randomization = _bank_randomization(anatomies, set_, bank_size)
+        randomization = _bank_randomization("--anatomies", anatomies, set_, bank_size)
         params = randomization.choices[0]
     else:
         params = load_params(anatomy, set_)
+    eval_randomization = (None if eval_anatomies is None
+                          else _bank_randomization("--eval-anatomies", eval_anatomies, set_, bank_size))
+    if eval_randomization is not None and not cfg.schedule.eval_every:
+        fail("--eval-anatomies: the schedule evaluates never (schedule.eval_every = 0); set --option "
+             "schedule.eval_every=N")
     if not resume and out.exists() and (not out.is_dir() or any(out.iterdir())):
         fail(f"--out {out}: already holds files; pass --resume to continue that run or choose a new folder")
     # over a bank, the demonstrations are the default anatomy's cohort, or --demos: one dataset or a bank cohort
@@ -94,11 +103,18 @@ def train(
     from ..envs.cervical_passage import CervicalPassageEnv
     from ..envs.config import EnvConfig
 
-    if user:  # the endoscope image, pose and force (issue 15); randomised starts from the env's reset noise
-        env = CervicalPassageEnv(params, config=EnvConfig(camera_observation_px=cfg.sac.image_px),
-                                 randomization=randomization, observation_mode="user")
-    else:
-        env = CervicalPassageEnv(params, randomization=randomization)
+    def make_env(r):
+        if user:  # the endoscope image, pose and force (issue 15); randomised starts from the env's reset noise
+            return CervicalPassageEnv(params, config=EnvConfig(camera_observation_px=cfg.sac.image_px),
+                                      randomization=r, observation_mode="user")
+        return CervicalPassageEnv(params, randomization=r)
+
+    env = make_env(randomization)
+    eval_env = None
+    if eval_randomization is not None:
+        eval_env = make_env(eval_randomization)
+        console.print(f"evaluating every {cfg.schedule.eval_every} episodes on {cfg.schedule.eval_episodes} starts "
+                      f"over {eval_randomization.source} (give the same --eval-anatomies on --resume)")
     s = cfg.schedule
     with training_bar() as bar:
         pre = bar.add_task("pretraining on demos", total=s.pretrain_updates, stats="")
@@ -111,7 +127,7 @@ def train(
                 f"Fmax {r['rollout/max_force_N']:.2f} N  {r['rollout/outcome']}{ev}"))
 
         try:
-            trainer = Trainer(cfg, out, env, demos=transitions, resume=resume,
+            trainer = Trainer(cfg, out, env, demos=transitions, eval_env=eval_env, resume=resume,
                               on_episode=on_episode, on_pretrain=lambda i, n: bar.update(pre, completed=i))
         except TrainingError as exc:
             bar.stop()
@@ -135,11 +151,12 @@ def train(
     console.print(f"wrote {out}/policy.pt, metrics.jsonl, reward_curve.png, tensorboard/, checkpoint.pt")
 
 
-def _bank_randomization(split: str, set_: list[str] | None, size: int | None):
-    """The env's randomisation over a built split of the anatomy bank (a one-line error when it is not built)."""
+def _bank_randomization(opt: str, split: str, set_: list[str] | None, size: int | None):
+    """The env's randomisation over a built split of the anatomy bank (a one-line error naming ``opt`` when it is
+    not built)."""
     from ..envs.config import AnatomyRandomization
 
-    spec, built = read_bank_split("--anatomies", split, set_, size)
+    spec, built = read_bank_split(opt, split, set_, size)
     return AnatomyRandomization.from_bank([e.params for e in built.entries], f"{spec.tag} {split}")
 
 
