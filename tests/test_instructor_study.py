@@ -13,7 +13,8 @@ from hysteroguide.envs.cervical_passage import CervicalPassageEnv
 from hysteroguide.envs.config import EnvConfig
 from hysteroguide.envs.scripted import CentrelinePolicy
 from hysteroguide.evaluation.follower import CueFollower, FollowerConfig, SilentRecord, latency_stats
-from hysteroguide.evaluation.instructor_study import StudyConfig, paired_change
+from hysteroguide.evaluation.instructor_stats import paired_change
+from hysteroguide.evaluation.instructor_study import StudyConfig
 from hysteroguide.experts import novice as nv
 from hysteroguide.experts.cohort import expert_by_name
 from hysteroguide.instructor import ExpertCohort, Instructor

@@ -9,7 +9,8 @@ every arm; common random numbers). Arms are compared with the paired no-cue atte
 - ``median_pct``: the median over novices of 100 (x_arm − x_none) / x_none (negative = lower), ``ci95`` its
   percentile bootstrap over novices (2000 resamples), ``p`` the two-sided Wilcoxon signed-rank test of
   x_arm − x_none, ``rank_biserial`` the matched-pairs rank-biserial correlation (W+ − W−)/(W+ + W−);
-- t_e only over novices who succeeded in both attempts (a failed attempt has none); the force metrics over all.
+- t_e only over novices who succeeded in both attempts (a failed attempt has none); the force metrics over all
+  (the statistics: :mod:`.instructor_stats`).
 
 **Seeds.** Novice ``i`` of a study seeded ``S`` has the reset seed :func:`~hysteroguide.experts.novice.novice_seed`
 (S, index) with index = ``TUNE_INDEX_START + i`` (0, 1, …) for *tuning* runs (``held_out=False``, the four tuned
@@ -26,7 +27,6 @@ same in a study of any size, ``--resume`` with another ``--novices`` reuses them
 from __future__ import annotations
 
 import dataclasses
-import math
 import os
 import time
 from collections.abc import Callable, Sequence
@@ -36,24 +36,21 @@ from pathlib import Path
 from typing import Any
 
 import numpy as np
-from scipy.stats import mannwhitneyu, wilcoxon
 
 from ..anatomy import AnatomyParams
 from ..experts.novice import NOVICE_TRIAL_LIMIT_S
 from ..experts.trials import Mapper
 from ..metrics import PAPER_METRICS, attempt_metrics
 from .follower import ARMS, CueFollower, FollowerConfig
+from .instructor_stats import BOOTSTRAP_RESAMPLES, finite_median, goals, summarise
 
 DEFAULT_NOVICES = 20  # the default study (hysteroguide instructor evaluate with no options)
 TUNE_INDEX_START = 0
 HELD_OUT_INDEX_START = 1_000_000
-BOOTSTRAP_RESAMPLES = 2000
 STOP_FORCE_N = 3.0  # §4.7 "time above 3 N −50 %": the amber/red boundary (InstructorConfig.amber_max_n) [E]
 SCRIPTED_AGENT = "centreline"  # --policy centreline: the scripted pure-pursuit policy as the direction source
 JOB_ARMS = (("none", "sham"), ("direction",), ("force",), ("full",), ("oracle",))  # one job each, per novice
 
-# §4.7 goals [E]: full vs none
-GOALS = {"integral_force_Ns": -30.0, "execution_time_s": -20.0, "max_force_N": 5.0, "sham_band_pct": 5.0}
 
 
 class StudyError(ValueError):
@@ -190,137 +187,6 @@ def _job(index: int, style: str, novice_seed: int, study_seed: int, arms: tuple[
     return rows
 
 
-# --- statistics ----------------------------------------------------------------------------------------------------
-def paired_change(none: Sequence[float], arm: Sequence[float], rng: np.random.Generator,
-                  resamples: int = BOOTSTRAP_RESAMPLES) -> dict[str, Any]:
-    """Median paired % change of ``arm`` against ``none`` with a bootstrap 95 % CI, Wilcoxon p, rank-biserial."""
-    x, y = np.asarray(none, dtype=float), np.asarray(arm, dtype=float)
-    ok = np.isfinite(x) & np.isfinite(y) & (x > 0)
-    x, y = x[ok], y[ok]
-    n = len(x)
-    if n == 0:
-        return {"median_pct": math.nan, "ci95": [math.nan, math.nan], "p": math.nan, "rank_biserial": math.nan,
-                "n": 0}
-    pct = 100.0 * (y - x) / x
-    med = float(np.median(pct))
-    boot = np.median(pct[rng.integers(0, n, size=(resamples, n))], axis=1)
-    lo, hi = np.percentile(boot, [2.5, 97.5])
-    d = y - x
-    nz = d[d != 0]
-    if len(nz) == 0:
-        p, r = 1.0, 0.0
-    else:
-        p = float(wilcoxon(nz, zero_method="wilcox").pvalue) if len(nz) >= 1 else 1.0
-        ranks = _ranks(np.abs(nz))
-        w_pos, w_neg = float(ranks[nz > 0].sum()), float(ranks[nz < 0].sum())
-        r = (w_pos - w_neg) / (w_pos + w_neg)
-    return {"median_pct": med, "ci95": [float(lo), float(hi)], "p": p, "rank_biserial": float(r), "n": n}
-
-
-def unpaired_change(none: Sequence[float], other: Sequence[float], rng: np.random.Generator,
-                    resamples: int = BOOTSTRAP_RESAMPLES) -> dict[str, Any]:
-    """% change of ``other``'s median against ``none``'s (independent groups): bootstrap CI, Mann-Whitney p and
-    rank-biserial r = 2U/(n1 n2) − 1 (negative: ``other`` lower)."""
-    x, y = np.asarray(none, dtype=float), np.asarray(other, dtype=float)
-    x, y = x[np.isfinite(x)], y[np.isfinite(y)]
-    if len(x) == 0 or len(y) == 0 or np.median(x) == 0:
-        return {"median_pct": math.nan, "ci95": [math.nan, math.nan], "p": math.nan, "rank_biserial": math.nan,
-                "n": 0, "paired": False}
-    med = 100.0 * (np.median(y) - np.median(x)) / np.median(x)
-    bx = np.median(x[rng.integers(0, len(x), size=(resamples, len(x)))], axis=1)
-    by = np.median(y[rng.integers(0, len(y), size=(resamples, len(y)))], axis=1)
-    lo, hi = np.percentile(100.0 * (by - bx) / bx, [2.5, 97.5])
-    res = mannwhitneyu(y, x, alternative="two-sided")
-    return {"median_pct": float(med), "ci95": [float(lo), float(hi)], "p": float(res.pvalue),
-            "rank_biserial": float(2.0 * res.statistic / (len(x) * len(y)) - 1.0), "n": int(len(y)), "paired": False}
-
-
-def _ranks(v: np.ndarray) -> np.ndarray:
-    from scipy.stats import rankdata
-
-    return rankdata(v)
-
-
-def _median(values: Sequence[float]) -> float:
-    x = np.asarray(values, dtype=float)
-    x = x[np.isfinite(x)]
-    return float(np.median(x)) if len(x) else math.nan
-
-
-def summarise(rows: list[dict[str, Any]], expert_metrics: list[Any], config: StudyConfig,
-              metrics: Sequence[str] = (*PAPER_METRICS, "time_above_3n_s")) -> dict[str, Any]:
-    """The ``arms`` block of results.json (and the goals) from every attempt's row."""
-    rng = np.random.default_rng(np.random.SeedSequence([config.seed, 0xB007]))
-    by_arm: dict[str, dict[int, dict[str, Any]]] = {}
-    for r in rows:
-        by_arm.setdefault(r["arm"], {})[r["index"]] = r
-    none = by_arm["none"]
-    order = sorted(none)
-    arms: dict[str, Any] = {}
-    for arm in config.arms:
-        got = by_arm.get(arm, {})
-        paired = [i for i in order if i in got]
-        block: dict[str, Any] = {
-            "n": len(paired),
-            "success_rate": float(np.mean([got[i]["success"] for i in paired])) if paired else math.nan,
-            "median": {k: _median([got[i][k] for i in paired]) for k in metrics},
-            "change_vs_none": {},
-            "cue_episodes_per_min": _median([60.0 * got[i]["cue_episodes"] / max(got[i]["duration_s"], 1e-9)
-                                             for i in paired]),
-            "messages_per_5s": float(np.mean([5.0 * got[i]["messages"] / max(got[i]["duration_s"], 1e-9)
-                                              for i in paired])) if paired else math.nan,
-        }
-        if arm != "none":
-            for k in metrics:
-                xs = [none[i][k] if (k != "execution_time_s" or (none[i]["success"] and got[i]["success"]))
-                      else math.nan for i in paired]
-                ys = [got[i][k] if (k != "execution_time_s" or (none[i]["success"] and got[i]["success"]))
-                      else math.nan for i in paired]
-                block["change_vs_none"][k] = paired_change(xs, ys, rng, config.bootstrap_resamples)
-        arms[arm] = block
-    # the expert cohort (independent of the novices: unpaired)
-    ex = {k: [float(getattr(m, k)) for m in expert_metrics] for k in PAPER_METRICS}
-    arms["experts"] = {
-        "n": len(expert_metrics), "success_rate": float(np.mean([m.success for m in expert_metrics])),
-        "median": {k: _median(ex[k]) for k in PAPER_METRICS},
-        "change_vs_none": {k: unpaired_change([none[i][k] for i in order], ex[k], rng, config.bootstrap_resamples)
-                           for k in PAPER_METRICS},
-    }
-    return arms
-
-
-def goals(arms: dict[str, Any]) -> dict[str, Any]:
-    """§4.7's goals, measured: each with its figure and whether it was met."""
-    out: dict[str, Any] = {}
-    full = arms.get("full", {}).get("change_vs_none", {})
-    none = arms["none"]
-    if full:
-        fi, te, fm = full["integral_force_Ns"], full["execution_time_s"], full["max_force_N"]
-        out["full_integral_force_-30pct"] = {"median_pct": fi["median_pct"], "ci95": fi["ci95"],
-                                             "met": bool(fi["median_pct"] <= GOALS["integral_force_Ns"])}
-        out["full_execution_time_-20pct"] = {"median_pct": te["median_pct"], "ci95": te["ci95"],
-                                             "met": bool(te["median_pct"] <= GOALS["execution_time_s"])}
-        out["full_max_force_not_worse"] = {"median_pct": fm["median_pct"], "ci95": fm["ci95"],
-                                           "met": bool(fm["median_pct"] <= GOALS["max_force_N"])}
-        out["full_success_not_lower"] = {"full": arms["full"]["success_rate"], "none": none["success_rate"],
-                                         "met": bool(arms["full"]["success_rate"] >= none["success_rate"])}
-        ta = full.get("time_above_3n_s")
-        if ta is not None:
-            out["full_time_above_3N_-50pct"] = {"median_pct": ta["median_pct"], "ci95": ta["ci95"],
-                                                "met": bool(np.isfinite(ta["median_pct"]) and ta["median_pct"] <= -50)}
-        g_none, g_full = none["median"]["integral_force_Ns"], arms["full"]["median"]["integral_force_Ns"]
-        g_exp = arms["experts"]["median"]["integral_force_Ns"]
-        out["gap_closure_integral_force"] = ((g_none - g_full) / (g_none - g_exp)
-                                             if np.isfinite(g_exp) and g_none != g_exp else math.nan)
-    sham = arms.get("sham", {}).get("change_vs_none", {})
-    if sham:
-        band = GOALS["sham_band_pct"]
-        for k in ("integral_force_Ns", "execution_time_s"):
-            out[f"sham_{k}_within_5pct"] = {"median_pct": sham[k]["median_pct"], "ci95": sham[k]["ci95"],
-                                            "met": bool(abs(sham[k]["median_pct"]) <= band)}
-    return out
-
-
 def _attempt_line(row: dict[str, Any]) -> str:
     import json
 
@@ -413,7 +279,8 @@ def run_study(config: StudyConfig, *, policy_path: str | Path, demos_root: str |
     for style in sorted({r["style"] for r in rows}):
         sub = [r for r in rows if r["style"] == style]
         by_style[style] = {arm: {"n": sum(r["arm"] == arm for r in sub),
-                                 "median": {k: _median([r[k] for r in sub if r["arm"] == arm]) for k in PAPER_METRICS}}
+                                 "median": {k: finite_median([r[k] for r in sub if r["arm"] == arm])
+                                            for k in PAPER_METRICS}}
                            for arm in config.arms}
     return {
         "arms": arms,
