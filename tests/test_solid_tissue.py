@@ -143,11 +143,14 @@ def test_failure_needs_a_sustained_force_and_is_classified_by_region(default_ana
 
 
 def test_failure_outcome_round_trips_through_the_trajectory(tmp_path):
+    """A straight ram at the anteflexed stenotic os ends in a false passage, recorded in the trajectory. (The
+    anterior ram, +x+z, ended in a perforation until the implicit matrix followed large rotations (issue 16,
+    physics/fem.py); it now drags the uterus past the 50 mm runaway stop: "unstable".)"""
     env = CervicalPassageEnv(ANTEFLEXED_STENOTIC, config=EnvConfig(unsafe_force_n=1000.0))
     env.reset(seed=1)
     total, terms_total = 0.0, 0.0
     for _ in range(200):
-        _, reward, terminated, truncated, info = env.step(np.array([1.0, 0, 1, 0, 0]))
+        _, reward, terminated, truncated, info = env.step(np.array([1.0, 0, 0, 0, 0]))
         total += reward
         terms_total += sum(info[k] for k in ("reward_checkpoint", "reward_force", "reward_time", "reward_distance"))
         if terminated or truncated:

@@ -215,3 +215,107 @@ def test_speed_dependent_friction_is_off_by_default_and_clipped(small_anatomy):
     assert c.friction_at(0.0) == pytest.approx(0.05)  # clipped at 0.5 mu
     with pytest.raises(AnatomyError, match="friction_speed_exponent"):
         AnatomyParams(friction_speed_exponent=2.0)
+
+
+# --- the warped implicit matrix at large rotation (issue 16) -------------------------------------------------------
+def _quat_z(deg):
+    h = np.radians(deg) / 2
+    return np.array([np.cos(h), 0.0, 0.0, np.sin(h)])
+
+
+def _rigid_free(fem):
+    """Remove the rigid part (translation, rotation about the centre of mass) from fem.v; the deformation's
+    kinetic energy."""
+    m, x, v = fem.mass[:, None], fem.x, fem.v
+    c, vcm = (m * x).sum(0) / m.sum(), (m * v).sum(0) / m.sum()
+    r = x - c
+    inertia = np.einsum("n,nij->ij", fem.mass, np.einsum("ni,ni->n", r, r)[:, None, None] * np.eye(3)
+                        - r[:, :, None] * r[:, None, :])
+    w = np.linalg.solve(inertia, (m * np.cross(r, v - vcm)).sum(0))
+    fem.v = v - vcm - np.cross(w, r)
+    return 0.5 * float((m * fem.v ** 2).sum())
+
+
+def test_warped_element_matrices_are_the_rotated_rest_matrices(block):
+    from hysteroguide.physics.fem import CorotationalFEM, assemble_stiffness, rotation_deg, warped_element_matrices
+
+    fem = CorotationalFEM(block, DT, tissue=TissueModel.named("viscoelastic"))
+    ident = np.tile([1.0, 0.0, 0.0, 0.0], (len(fem.tets), 1))
+    K = assemble_stiffness(warped_element_matrices(fem._K_e, ident), fem.tets, len(fem.rest))
+    assert abs(K - fem.K0).max() == 0.0
+    q = np.tile(_quat_z(70.0), (len(fem.tets), 1))
+    K = assemble_stiffness(warped_element_matrices(fem._K_e, q), fem.tets, len(fem.rest)).toarray()
+    big = np.kron(np.eye(len(fem.rest)), _rot_z(np.radians(70.0)))
+    np.testing.assert_allclose(K, big @ fem.K0.toarray() @ big.T, rtol=0, atol=1e-12 * abs(K).max())
+    np.testing.assert_allclose(rotation_deg(q), 70.0)
+    np.testing.assert_allclose(rotation_deg(q, np.tile(_quat_z(50.0), (len(q), 1))), 20.0)
+
+
+def test_the_matrix_warps_past_the_entry_angle_follows_and_comes_back_at_rest(block):
+    from hysteroguide.physics import fem as F
+
+    fem = F.CorotationalFEM(block, DT, tissue=TissueModel.named("viscoelastic"))
+    rest_lu = fem._lu
+    quats = fem.quats.copy()
+
+    def turn(deg):
+        fem.quats[:] = quats
+        fem.quats[0] = _quat_z(deg)  # one element turned
+        return fem.follow_rotations()
+
+    assert not turn(F.WARP_ENTER_DEG - 1) and fem.warp_quats is None and fem._lu is rest_lu
+    assert turn(F.WARP_ENTER_DEG + 1) and fem.warps == 1 and fem._lu is not rest_lu
+    assert not turn(F.WARP_ENTER_DEG + 1 + F.WARP_UPDATE_DEG - 2) and fem.warps == 1  # held within the update angle
+    assert turn(F.WARP_ENTER_DEG + 1 + F.WARP_UPDATE_DEG + 2) and fem.warps == 2
+    assert turn(F.WARP_EXIT_DEG - 1) and fem.warp_quats is None and fem._lu is rest_lu  # back to the rest matrix
+    turn(F.WARP_ENTER_DEG + 5)
+    fem.reset()
+    assert fem.warp_quats is None and fem._lu is rest_lu and fem.warps == 0
+
+
+@pytest.mark.parametrize("warp", [True, False])
+def test_a_rigidly_turned_block_vibrates_stably_only_with_the_warped_matrix(block, monkeypatch, warp):
+    """The block turned rigidly by 90 degrees (no strain), its deformation kicked at 2 cm/s: with the matrix
+    warped to the elements' rotation the vibration decays as the unturned block's does; with the rest matrix the
+    implicit step misses the rotated stiffness and blows up within steps."""
+    from hysteroguide.physics import fem as F
+
+    if not warp:
+        monkeypatch.setattr(F, "WARP_ENTER_DEG", 360.0)  # never
+    fem = F.CorotationalFEM(block, DT, tissue=TissueModel.named("viscoelastic"))
+    fem.x = fem.rest @ _rot_z(np.radians(90.0)).T
+    fem.elastic_forces(fem.x, converge=True)  # the elements' rotations, converged
+    fem.v = np.random.default_rng(0).normal(scale=0.02, size=fem.v.shape)
+    e0 = _rigid_free(fem)
+    blew_up_at = None
+    for k in range(1500):
+        fem.advance(fem.predict_velocity(fem.elastic_forces()))
+        if fem.check_finite() is not None:
+            blew_up_at = k
+            break
+    if warp:
+        assert blew_up_at is None and fem.warps == 1
+        assert _rigid_free(fem) < 1e-9 * e0
+    else:
+        assert blew_up_at is not None and blew_up_at < 10 and fem.warps == 0
+
+
+def test_a_passage_steps_with_the_rest_matrix(small_params):
+    """The scripted passage turns no element past the entry angle: it never warps, so passages (and the cached
+    cohorts and agents made from them) step as before the warp existed."""
+    from hysteroguide.envs.cervical_passage import CervicalPassageEnv
+    from hysteroguide.envs.scripted import CentrelinePolicy
+    from hysteroguide.physics.fem import WARP_ENTER_DEG, rotation_deg
+
+    env = CervicalPassageEnv(small_params)
+    policy = CentrelinePolicy(env.anatomy)
+    obs, _ = env.reset(seed=0)
+    fem, peak = env.sim.fem, 0.0
+    assert fem.tissue.viscoelastic  # the default tissue
+    while True:
+        obs, _, terminated, truncated, info = env.step(policy(obs))
+        peak = max(peak, float(rotation_deg(fem.quats).max()))
+        assert fem.warps == 0
+        if terminated or truncated:
+            break
+    assert info["outcome"] == "success" and 5.0 < peak < WARP_ENTER_DEG

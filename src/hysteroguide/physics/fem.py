@@ -10,7 +10,16 @@ Time step (backward Euler, linearised about the current state with the rest stif
 decomposition per element), so equilibria are those of the co-rotational model; only the implicit matrix uses
 K0 instead of R K0 R^T. The cervix deforms by millimetres around a canal whose elements rotate little, so the
 constant matrix keeps the solve stable without re-factorising (re-assembling and re-factorising each step ran
-~23 steps/s in prototypes, SPEC §2). Rayleigh damping: C = alpha M + beta (K0 + Ks), beta from the measured loss
+~23 steps/s in prototypes, SPEC §2).
+
+**Warped matrix at large rotation** (issue 16). When an element has turned more than ``WARP_ENTER_DEG`` from
+the rotations the matrix holds, the matrix is rebuilt with every element's current rotation, sum_e R_e K_e R_e^T
+(stiffness warping, Mueller et al. 2002), and factorised again (~0.1 s); while warped it is rebuilt when an element
+has turned ``WARP_UPDATE_DEG`` from the rotations it holds, and the rest matrix comes back (its factorisation kept)
+once every element is within ``WARP_EXIT_DEG`` of rest. Passages stay below the entry angle (the default agent
+44-50 degrees, the centreline script 31), so they step with the rest matrix as before; a scope levering the
+cervix (90-110 degrees) made the viscoelastic tissue ring without it. The contact's compliance (``ScopeContact``)
+stays the rest matrix's. Rayleigh damping: C = alpha M + beta (K0 + Ks), beta from the measured loss
 tangent (``AnatomyParams.rayleigh_stiffness_s``), alpha = 0 (no tissue data for mass damping). Anchored nodes are
 removed from the system (Dirichlet); ``Ks`` are the zero-length support springs of the corpus.
 """
@@ -26,6 +35,18 @@ from . import _fem_kernels as kern
 from .tissue import TissueModel
 
 ROTATION_ITERATIONS_PER_STEP = 3
+# stiffness warping of the implicit matrix (module doc), measured [E]: in the oracle attempt of novice 1 000 005
+# (a pusher levering the cervix until the scope's axis is ~82 degrees from the canal) the viscoelastic tissue rang
+# (collision vertices at 0.7-1.9 m/s, 136-239 ms a step) once elements had turned ~110 degrees from rest; warped
+# from 90 degrees on it stayed below 70 mm/s (15-47 ms a step, 8 rebuilds in 20 s; from 60: below 85 mm/s).
+# Successful passages turn no element more than 50 degrees (the default agent 44-50, the centreline script 31,
+# 3 starts each). Why not 60: the 1000 N straight ram at the anteflexed stenotic os (tests/test_solid_tissue.py)
+# ends in a false passage at 75 degrees on the rest matrix, but warped from 61.5 degrees on, the os's elements
+# inverted (170 degrees) and folded over the scope at < 10 N instead (the inversion weakness of linear tetrahedra,
+# physics/failure.py): the rest matrix's spurious stiffness of turned elements was part of that wall's resistance
+WARP_ENTER_DEG = 90.0
+WARP_UPDATE_DEG = 30.0
+WARP_EXIT_DEG = 30.0
 RUNAWAY_DISPLACEMENT_M = 0.05  # 5 cm of tissue displacement is not a cervix any more: report instability
 
 
@@ -63,6 +84,35 @@ def corotational_force(x: np.ndarray, rest: np.ndarray, tets: np.ndarray, Dm_inv
     kern.corotational_forces(np.ascontiguousarray(x, dtype=np.float64), np.ascontiguousarray(rest, dtype=np.float64),
                              tets, Dm_inv, lame, quats, out, max_iter)
     return out
+
+
+def rotation_matrices(quats: np.ndarray) -> np.ndarray:
+    """(M, 3, 3) rotation matrices of unit quaternions (M, 4) (w, x, y, z), as the force pass builds them."""
+    q0, q1, q2, q3 = np.asarray(quats, dtype=np.float64).T
+    return np.stack([np.stack([1 - 2 * (q2 * q2 + q3 * q3), 2 * (q1 * q2 - q0 * q3), 2 * (q1 * q3 + q0 * q2)], -1),
+                     np.stack([2 * (q1 * q2 + q0 * q3), 1 - 2 * (q1 * q1 + q3 * q3), 2 * (q2 * q3 - q0 * q1)], -1),
+                     np.stack([2 * (q1 * q3 - q0 * q2), 2 * (q2 * q3 + q0 * q1), 1 - 2 * (q1 * q1 + q2 * q2)], -1)],
+                    axis=1)
+
+
+def rotation_deg(quats: np.ndarray, reference: np.ndarray | None = None) -> np.ndarray:
+    """Angle (degrees) of each element's rotation (unit quaternions, (M, 4)), from rest or from ``reference``."""
+    c = np.abs(quats[:, 0]) if reference is None else np.abs(np.einsum("ij,ij->i", quats, reference))
+    return 2.0 * np.degrees(np.arccos(np.clip(c, 0.0, 1.0)))
+
+
+def _turned_beyond(quats: np.ndarray, reference: np.ndarray | None, deg: float) -> bool:
+    """Whether some element's rotation angle (from rest or ``reference``) exceeds ``deg``: |cos(angle / 2)| below
+    cos(deg / 2), without an arccos per element (a check every step)."""
+    c = np.abs(quats[:, 0]) if reference is None else np.abs(np.einsum("ij,ij->i", quats, reference))
+    return bool(c.min() < np.cos(np.radians(0.5 * deg)))
+
+
+def warped_element_matrices(K_e: np.ndarray, quats: np.ndarray) -> np.ndarray:
+    """R_e K_e R_e^T per element (M, 12, 12), R_e acting on each of its four nodes' 3-blocks."""
+    R = rotation_matrices(quats)
+    blocks = K_e.reshape(-1, 4, 3, 4, 3)
+    return np.einsum("mij,majbk,mlk->maibl", R, blocks, R, optimize=True).reshape(K_e.shape)
 
 
 def map_bound_points(x: np.ndarray, tets: np.ndarray, tet_index: np.ndarray, weights: np.ndarray,
@@ -105,6 +155,7 @@ class CorotationalFEM:
         if self._visco_supports:  # calibrated as E(1 s) stiffnesses, like the moduli: instantaneous = E0 scale
             self.support = self.support * series.instantaneous_over_anchor()
         self.K0 = assemble_stiffness(K_e, self.tets, n)
+        self._K_e = K_e  # for the warped matrix (3.3 MB at 2 903 elements)
         beta = self.tissue.rayleigh_stiffness_s if visco else p.rayleigh_stiffness_s
         self.beta = beta
         self.step_stiffness = series.step_stiffness(dt) if visco else 1.0  # c: the within-step response of K0
@@ -116,11 +167,17 @@ class CorotationalFEM:
         self.free_nodes = ~np.asarray(anatomy.anchored, dtype=bool)
         self.free_dofs = np.flatnonzero(np.repeat(self.free_nodes, 3))
         self._all_free = bool(self.free_nodes.all())
-        A_ff = sp.csc_matrix(A)[self.free_dofs][:, self.free_dofs]
-        self._lu = spla.splu(A_ff, permc_spec="MMD_AT_PLUS_A", diag_pivot_thresh=0.0,
-                             options={"SymmetricMode": True})
+        self._lu = self._lu_rest = self._factorise(A)
+        self._matrix_diag = sp.diags((1 + rayleigh_mass * dt) * mass3) + (beta * dt + dt * dt) * Ks
+        self._matrix_scale = (beta * dt + dt * dt) * self.step_stiffness
         self._mass3_free = mass3[self.free_dofs]
+        self.warp_quats: np.ndarray | None = None  # the rotations the implicit matrix holds (None: rest, K0)
+        self.warps = 0  # rebuilds of the warped matrix since reset
         self.reset()
+
+    def _factorise(self, A: sp.spmatrix):
+        A_ff = sp.csc_matrix(A)[self.free_dofs][:, self.free_dofs]
+        return spla.splu(A_ff, permc_spec="MMD_AT_PLUS_A", diag_pivot_thresh=0.0, options={"SymmetricMode": True})
 
     # --- state -----------------------------------------------------------------------------------------
     def reset(self) -> None:
@@ -134,6 +191,7 @@ class CorotationalFEM:
         self._support_history = np.zeros((len(self.rest), len(self._decay), 3))
         self._support_prev = np.zeros_like(self.rest)
         self._new_level = True  # the history takes the next time level's strain at the next force pass
+        self._lu, self.warp_quats, self.warps = self._lu_rest, None, 0
 
     def elastic_forces(self, x: np.ndarray | None = None, *, converge: bool = False) -> np.ndarray:
         """Co-rotational elastic forces plus support springs at ``x`` (default: the current state), N.
@@ -186,9 +244,29 @@ class CorotationalFEM:
         return out.reshape(rhs.shape)
 
     def predict_velocity(self, f_el: np.ndarray) -> np.ndarray:
-        """Unconstrained v' for the current state and elastic forces."""
+        """Unconstrained v' for the current state and elastic forces (the element rotations of the force pass
+        that gave ``f_el`` decide whether the implicit matrix is warped first: :meth:`follow_rotations`)."""
+        self.follow_rotations()
         rhs = self.mass[:, None] * self.v + self.dt * f_el
         return self.solve(rhs)
+
+    def follow_rotations(self) -> bool:
+        """Warp the implicit matrix to the current element rotations, or go back to the rest matrix, as the module
+        doc says; True when the matrix changed."""
+        q = self.quats
+        if self.warp_quats is None:
+            if not _turned_beyond(q, None, WARP_ENTER_DEG):
+                return False
+        elif not _turned_beyond(q, None, WARP_EXIT_DEG):
+            self._lu, self.warp_quats = self._lu_rest, None
+            return True
+        elif not _turned_beyond(q, self.warp_quats, WARP_UPDATE_DEG):
+            return False
+        K = assemble_stiffness(warped_element_matrices(self._K_e, q), self.tets, len(self.rest))
+        self._lu = self._factorise(self._matrix_diag + self._matrix_scale * K)
+        self.warp_quats = q.copy()
+        self.warps += 1
+        return True
 
     def compliance_rows(self, nodes: np.ndarray) -> np.ndarray:
         """Dense A^-1[DOFs of ``nodes``, all DOFs] (3n x 3N, node-blocked rows); anchored nodes give zeros. A^-1
