@@ -10,7 +10,9 @@ Time step (backward Euler, linearised about the current state with the rest stif
 decomposition per element), so equilibria are those of the co-rotational model; only the implicit matrix uses
 K0 instead of R K0 R^T. The cervix deforms by millimetres around a canal whose elements rotate little, so the
 constant matrix keeps the solve stable without re-factorising (re-assembling and re-factorising each step ran
-~23 steps/s in prototypes, SPEC §2).
+~23 steps/s in prototypes, SPEC §2). Rayleigh damping: C = alpha M + beta (K0 + Ks), beta from the measured loss
+tangent (``AnatomyParams.rayleigh_stiffness_s``), alpha = 0 (no tissue data for mass damping). Anchored nodes are
+removed from the system (Dirichlet); ``Ks`` are the zero-length support springs of the corpus.
 
 **Warped matrix at large rotation** (issue 16). When an element has turned more than ``WARP_ENTER_DEG`` from
 the rotations the matrix holds, the matrix is rebuilt with every element's current rotation, sum_e R_e K_e R_e^T
@@ -19,9 +21,7 @@ has turned ``WARP_UPDATE_DEG`` from the rotations it holds, and the rest matrix 
 once every element is within ``WARP_EXIT_DEG`` of rest. Passages stay below the entry angle (the default agent
 44-50 degrees, the centreline script 31), so they step with the rest matrix as before; a scope levering the
 cervix (90-110 degrees) made the viscoelastic tissue ring without it. The contact's compliance (``ScopeContact``)
-stays the rest matrix's. Rayleigh damping: C = alpha M + beta (K0 + Ks), beta from the measured loss
-tangent (``AnatomyParams.rayleigh_stiffness_s``), alpha = 0 (no tissue data for mass damping). Anchored nodes are
-removed from the system (Dirichlet); ``Ks`` are the zero-length support springs of the corpus.
+stays the rest matrix's.
 """
 
 from __future__ import annotations
@@ -95,17 +95,20 @@ def rotation_matrices(quats: np.ndarray) -> np.ndarray:
                     axis=1)
 
 
+def _half_angle_cos(quats: np.ndarray, reference: np.ndarray | None) -> np.ndarray:
+    """|cos(angle / 2)| of each element's rotation (unit quaternions, (M, 4)), from rest or from ``reference``."""
+    return np.abs(quats[:, 0]) if reference is None else np.abs(np.einsum("ij,ij->i", quats, reference))
+
+
 def rotation_deg(quats: np.ndarray, reference: np.ndarray | None = None) -> np.ndarray:
     """Angle (degrees) of each element's rotation (unit quaternions, (M, 4)), from rest or from ``reference``."""
-    c = np.abs(quats[:, 0]) if reference is None else np.abs(np.einsum("ij,ij->i", quats, reference))
-    return 2.0 * np.degrees(np.arccos(np.clip(c, 0.0, 1.0)))
+    return 2.0 * np.degrees(np.arccos(np.clip(_half_angle_cos(quats, reference), 0.0, 1.0)))
 
 
 def _turned_beyond(quats: np.ndarray, reference: np.ndarray | None, deg: float) -> bool:
-    """Whether some element's rotation angle (from rest or ``reference``) exceeds ``deg``: |cos(angle / 2)| below
-    cos(deg / 2), without an arccos per element (a check every step)."""
-    c = np.abs(quats[:, 0]) if reference is None else np.abs(np.einsum("ij,ij->i", quats, reference))
-    return bool(c.min() < np.cos(np.radians(0.5 * deg)))
+    """Whether some element's rotation angle (from rest or ``reference``) exceeds ``deg``, without an arccos per
+    element (a check every step)."""
+    return bool(_half_angle_cos(quats, reference).min() < np.cos(np.radians(0.5 * deg)))
 
 
 def warped_element_matrices(K_e: np.ndarray, quats: np.ndarray) -> np.ndarray:
@@ -168,6 +171,7 @@ class CorotationalFEM:
         self.free_dofs = np.flatnonzero(np.repeat(self.free_nodes, 3))
         self._all_free = bool(self.free_nodes.all())
         self._lu = self._lu_rest = self._factorise(A)
+        # the warped matrix's parts (A itself stays assembled as above, so the rest matrix keeps its last digits)
         self._matrix_diag = sp.diags((1 + rayleigh_mass * dt) * mass3) + (beta * dt + dt * dt) * Ks
         self._matrix_scale = (beta * dt + dt * dt) * self.step_stiffness
         self._mass3_free = mass3[self.free_dofs]
