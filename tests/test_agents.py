@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import copy
+import dataclasses
 
 import numpy as np
 import pytest
@@ -33,7 +34,8 @@ OBS, ACT = 12, 5
 MODERN = SACConfig(variant="modern", batch_size=64)
 PAPER = PRESETS["paper"].sac
 VARIANTS = {"paper": PAPER, "modern": MODERN, "rlpd": SACConfig(variant="modern", n_critics=10, critic_subset=2,
-                                                                  layer_norm=True)}
+                                                                  layer_norm=True),
+            "paper_ln": dataclasses.replace(PAPER, layer_norm=True)}
 
 
 def random_buffer(n=512, seed=0) -> TransitionBuffer:
@@ -52,7 +54,7 @@ def test_updates_lower_the_losses_on_a_fixed_batch(name):
     first = {k: float(np.mean([float(h[k]) for h in history[:10]])) for k in history[0]}
     last = {k: float(np.mean([float(h[k]) for h in history[-10:]])) for k in history[0]}
     assert last["critic_loss"] < 0.5 * first["critic_loss"]
-    if name == "paper":
+    if name.startswith("paper"):
         assert last["value_loss"] < 0.5 * first["value_loss"]
     # the policy improved: under the final critic, its actor loss is below the initial policy's (same noise)
     agent.q.requires_grad_(False)
@@ -65,6 +67,25 @@ def test_updates_lower_the_losses_on_a_fixed_batch(name):
         return float((agent.alpha * logp - q).mean())
 
     assert actor_loss(agent.policy) < actor_loss(start_policy) - 0.05
+
+
+def test_layer_norm_reaches_the_paper_variants_value_network_too():
+    """``layer_norm`` normalises every critic, V included; off, V is the plain MLP (the same parameters as before)."""
+    plain, normed = SAC(OBS, ACT, PAPER, seed=0), SAC(OBS, ACT, VARIANTS["paper_ln"], seed=0)
+    norms = [m for m in normed.v.modules() if isinstance(m, torch.nn.LayerNorm)]
+    assert len(norms) == len(PAPER.hidden_sizes)
+    assert not [m for m in plain.v.modules() if isinstance(m, torch.nn.LayerNorm)]
+    assert normed.q.norms is not None and plain.q.norms is None
+    # the target follows the online V's structure, so the Polyak pairs line up
+    assert [p.shape for p in normed._target] == [p.shape for p in normed._online]
+    # shifting and scaling a hidden layer's pre-activations leaves a normalised V's output unchanged
+    obs = torch.randn(16, OBS)
+    first = normed.v.net[0]
+    before = normed.v(obs)
+    with torch.no_grad():
+        first.weight.mul_(3.0)
+        first.bias.mul_(3.0)
+    torch.testing.assert_close(normed.v(obs), before, rtol=1e-4, atol=1e-4)
 
 
 @pytest.mark.parametrize("name", ["paper", "modern"])

@@ -56,7 +56,7 @@ class SACConfig:
     hidden_sizes: tuple[int, ...] = (128, 128)  # the paper: every network 2 hidden layers x 128
     n_critics: int = 2
     critic_subset: int = 2
-    layer_norm: bool = False  # LayerNorm after each hidden layer of the critics (RLPD)
+    layer_norm: bool = False  # LayerNorm after each hidden layer of the critics, V included (RLPD)
     gamma: float = 0.99
     tau: float = 0.005  # Polyak rate of the target networks
     learning_rate: float = 3e-4  # Adam, every network and the temperature

@@ -67,11 +67,12 @@ class QEnsemble(nn.Module):
 
 
 class ValueNetwork(nn.Module):
-    """The soft state value V_psi(s) of SAC 2018 (Haarnoja et al., eq. 3)."""
+    """The soft state value V_psi(s) of SAC 2018 (Haarnoja et al., eq. 3); with ``layer_norm``, a LayerNorm after
+    each hidden layer, as in the critics (the paper does not say how its networks are normalised)."""
 
-    def __init__(self, obs_dim: int, hidden: tuple[int, ...]) -> None:
+    def __init__(self, obs_dim: int, hidden: tuple[int, ...], *, layer_norm: bool = False) -> None:
         super().__init__()
-        self.net = mlp(obs_dim, hidden, 1)
+        self.net = mlp(obs_dim, hidden, 1, layer_norm=layer_norm)
 
     def forward(self, obs: torch.Tensor) -> torch.Tensor:
         return self.net(obs).squeeze(-1)

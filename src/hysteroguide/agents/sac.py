@@ -50,7 +50,7 @@ class SAC:
                 in_dim = self.encoder.out_dim
             self.policy = TanhGaussianPolicy(in_dim, act_dim, c.hidden_sizes, c.log_std_min, c.log_std_max)
             self.q = QEnsemble(in_dim, act_dim, c.hidden_sizes, c.n_critics, layer_norm=c.layer_norm)
-            self.v = ValueNetwork(in_dim, c.hidden_sizes) if c.variant == "paper" else None
+            self.v = ValueNetwork(in_dim, c.hidden_sizes, layer_norm=c.layer_norm) if c.variant == "paper" else None
         # the paper's variant bootstraps from a target V; the modern one from target Qs
         self.target = copy.deepcopy(self.v if self.v is not None else self.q)
         self.target.requires_grad_(False)
