@@ -5,14 +5,15 @@ curves over seeds for our presets beside the Stable-Baselines3 peer.
         [--variants fast,no_layernorm,...] [--demos DIR]
     python benchmarks/learning.py --presets fast,paper,sb3 --seeds 3 --episodes 300 [--eval-every 10]
         [--eval-episodes 5] [--json FILE] [--plot docs/learning-curves.png] [--demos DIR] [--workers N] [--keep DIR]
-    python benchmarks/learning.py --runs RUN_DIR [RUN_DIR ...] [--json FILE] [--plot FILE]
+    python benchmarks/learning.py --runs [LABEL=]RUN_DIR [...] [--json FILE] [--plot FILE]
 
 **Seeds mode** (``--presets``; issue 13's contract): each learner (a preset of ``hysteroguide.agents.PRESETS``
 without its stopping rule, or ``sb3``: :func:`hysteroguide.experiments.learning.run_sb3`) on seeds 0 … N−1, one
 after the other in this process, or ``--workers N`` side by side (one process and one torch thread each; the
 curves are the same, the wall times are each run's own); ``--keep DIR`` keeps our presets' run folders;
 ``--runs`` summarises run folders trained elsewhere (``hysteroguide train --option
-schedule.stop_after_perfect_evals=0 --seed S``, finished or not: the curve is what they hold). Per learner and
+schedule.stop_after_perfect_evals=0 --seed S``, finished or not: the curve is what they hold; ``LABEL=DIR`` names
+the learner, e.g. ``paper-ln=runs/p1``, where runs of one preset differ by ``--option``s). Per learner and
 seed the evaluation curve, every training episode's success, the episodes to the first perfect evaluation and the
 wall time; over seeds the mean with a bootstrap 95 % band, the interquartile mean and the 20-episode windows of
 training success (:func:`hysteroguide.experiments.learning.summarise`). The JSON holds all of it; ``--plot``
@@ -81,12 +82,18 @@ def _train_seed(learner: str, seed: int, common: dict, demos_dir: Path | None, r
     return c
 
 
+def _labelled_run(arg: str) -> tuple[str | None, Path]:
+    """``LABEL=DIR`` or ``DIR`` (the learner is then the run's preset)."""
+    label, sep, path = arg.partition("=")
+    return (label, Path(path)) if sep and label else (None, Path(arg))
+
+
 def seeds_mode(args: argparse.Namespace) -> int:
     from hysteroguide.experiments.learning import SB3, curve_from_run
 
     if args.runs:  # summarise run folders trained elsewhere (e.g. one `hysteroguide train` per seed, side by side)
         try:
-            curves = [curve_from_run(d) for d in args.runs]
+            curves = [curve_from_run(d, label) for label, d in map(_labelled_run, args.runs)]
         except (ValueError, OSError) as exc:
             print(f"error: --runs: {exc}", file=sys.stderr)
             return 2
@@ -166,8 +173,8 @@ def main() -> int:
     ap.add_argument("--workers", type=int, default=1, help="seeds mode: runs side by side, one process each")
     ap.add_argument("--keep", type=Path, default=None, help="seeds mode: keep our presets' run folders here "
                     "(LEARNER-seedS each; default: temporary)")
-    ap.add_argument("--runs", type=Path, nargs="+", default=None, help="seeds mode: summarise these finished "
-                    "(or unfinished) run folders instead of training; learner = each run's preset")
+    ap.add_argument("--runs", nargs="+", default=None, help="seeds mode: summarise these finished (or "
+                    "unfinished) run folders instead of training, each [LABEL=]DIR; learner = LABEL or the preset")
     ap.add_argument("--demos", type=Path)
     ap.add_argument("--json", type=Path)
     args = ap.parse_args()

@@ -26,12 +26,22 @@ def main() -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("runs", nargs="+", type=Path)
     ap.add_argument("--episodes", type=int, default=50, help="the last N whole episodes in each replay buffer")
+    ap.add_argument("--demos", type=Path, default=None, help="also score the critic on this expert dataset "
+                    "(its recorded rewards, as training reads them), e.g. the default cohort's folder")
     ap.add_argument("--json", type=Path, default=None)
     args = ap.parse_args()
     from hysteroguide.experiments.calibration import CalibrationError, calibrate
 
     try:
-        out = [calibrate(r, args.episodes) for r in args.runs]
+        demos = None
+        if args.demos is not None:
+            from hysteroguide.datasets import DatasetError, load_demos
+
+            try:
+                demos = load_demos(args.demos).transitions()  # a training run learns from the recorded rewards
+            except (DatasetError, OSError) as exc:
+                raise CalibrationError(f"--demos {args.demos}: {exc}") from None
+        out = [calibrate(r, args.episodes, demos) for r in args.runs]
     except CalibrationError as exc:
         print(f"error: {exc}", file=sys.stderr)
         return 2

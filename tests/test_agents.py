@@ -35,7 +35,7 @@ MODERN = SACConfig(variant="modern", batch_size=64)
 PAPER = PRESETS["paper"].sac
 VARIANTS = {"paper": PAPER, "modern": MODERN, "rlpd": SACConfig(variant="modern", n_critics=10, critic_subset=2,
                                                                   layer_norm=True),
-            "paper_ln": dataclasses.replace(PAPER, layer_norm=True)}
+            "paper_plain": dataclasses.replace(PAPER, layer_norm=False)}
 
 
 def random_buffer(n=512, seed=0) -> TransitionBuffer:
@@ -71,7 +71,8 @@ def test_updates_lower_the_losses_on_a_fixed_batch(name):
 
 def test_layer_norm_reaches_the_paper_variants_value_network_too():
     """``layer_norm`` normalises every critic, V included; off, V is the plain MLP (the same parameters as before)."""
-    plain, normed = SAC(OBS, ACT, PAPER, seed=0), SAC(OBS, ACT, VARIANTS["paper_ln"], seed=0)
+    plain, normed = SAC(OBS, ACT, VARIANTS["paper_plain"], seed=0), SAC(OBS, ACT, PAPER, seed=0)
+    assert PAPER.layer_norm and PAPER.n_critics == 1 and not PAPER.learn_alpha and PAPER.alpha == 0.2
     norms = [m for m in normed.v.modules() if isinstance(m, torch.nn.LayerNorm)]
     assert len(norms) == len(PAPER.hidden_sizes)
     assert not [m for m in plain.v.modules() if isinstance(m, torch.nn.LayerNorm)]

@@ -69,5 +69,25 @@ def test_a_runs_critic_is_scored_against_its_own_returns(small_params, small_dem
     for kind, (qs, gs, steps) in sums.items():
         assert kinds[kind]["q_mean"] == pytest.approx(qs / steps, rel=1e-5, abs=1e-6)
         assert kinds[kind]["g_mean"] == pytest.approx(gs / steps, rel=1e-5, abs=1e-6)
+    # the expert episodes scored the same way: every one, cut at its episode id
+    tr = small_demos[1].transitions()
+    with_experts = calibrate(tmp_path / "run", n_episodes=10, demos=tr)
+    ex = with_experts["kinds"]["experts"]
+    assert ex["episodes"] == len(np.unique(tr.episode_ids)) == 2
+    assert {k: v for k, v in with_experts["kinds"].items() if k != "experts"} == kinds
+    ids = np.asarray(tr.episode_ids)
+    q0s, g0s = [], []
+    for e in np.unique(ids):
+        idx = np.flatnonzero(ids == e)
+        a, b = int(idx[0]), int(idx[-1]) + 1
+        o = torch.as_tensor(tr.observations[a:b], dtype=torch.float32)
+        with torch.no_grad():
+            a0 = torch.as_tensor(tr.actions[a:a + 1], dtype=torch.float32)
+            q0s.append(float(agent.q(o[:1], a0).min(0).values[0]))
+            tail = 0.0 if tr.terminations[b - 1] else \
+                float(agent.target(torch.as_tensor(tr.next_observations[b - 1:b], dtype=torch.float32))[0])
+        g0s.append(returns_to_go(np.asarray(tr.rewards[a:b], float), cfg.sac.gamma, tail)[0])
+    assert ex["q0_median"] == pytest.approx(float(np.median(q0s)), rel=1e-5, abs=1e-6)
+    assert ex["g0_median"] == pytest.approx(float(np.median(g0s)), rel=1e-5, abs=1e-6)
     with pytest.raises(CalibrationError, match="no checkpoint"):
         calibrate(tmp_path)

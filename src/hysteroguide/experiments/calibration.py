@@ -46,10 +46,39 @@ def returns_to_go(rew: np.ndarray, gamma: float, tail: float = 0.0) -> np.ndarra
     return out
 
 
-def calibrate(run: str | Path, n_episodes: int = 50) -> dict[str, Any]:
-    """The critic of ``run``'s last checkpoint against the returns of its last ``n_episodes`` whole episodes."""
+def _score(agent, obs, act, rew, nxt, segments, gamma: float) -> dict[str, list[dict[str, float]]]:
     import torch
 
+    rows: dict[str, list[dict[str, float]]] = {"terminated": [], "time_limit": []}
+    with torch.no_grad():
+        for a, b, term in segments:
+            q = agent.q(torch.as_tensor(obs[a:b]), torch.as_tensor(act[a:b])).min(0).values.numpy()
+            tail = 0.0
+            if not term:
+                last = torch.as_tensor(nxt[b - 1:b])
+                tail = float(agent.target(last)[0]) if agent.v is not None else \
+                    float(agent.target(last, agent.policy.deterministic(last)).min(0).values[0])
+            g = returns_to_go(rew[a:b], gamma, tail)
+            rows["terminated" if term else "time_limit"].append(
+                {"steps": b - a, "q_mean": float(q.mean()), "g_mean": float(g.mean()), "q0": float(q[0]),
+                 "g0": float(g[0]), "return": float(rew[a:b].sum())})
+    return rows
+
+
+def _summary(rs: list[dict[str, float]]) -> dict[str, float]:
+    w = np.array([r["steps"] for r in rs], float)
+    qm, gm = np.array([r["q_mean"] for r in rs]), np.array([r["g_mean"] for r in rs])
+    return {"episodes": len(rs), "q_mean": float(np.average(qm, weights=w)), "g_mean": float(np.average(gm, weights=w)),
+            "bias": float(np.average(qm - gm, weights=w)),
+            "q0_median": float(np.median([r["q0"] for r in rs])), "g0_median": float(np.median([r["g0"] for r in rs])),
+            "return_median": float(np.median([r["return"] for r in rs]))}
+
+
+def calibrate(run: str | Path, n_episodes: int = 50, demos: Any = None) -> dict[str, Any]:
+    """The critic of ``run``'s last checkpoint against the returns of its last ``n_episodes`` whole episodes, by
+    how they ended (``kinds["terminated"]``, ``kinds["time_limit"]``); with ``demos`` (a
+    :class:`~hysteroguide.datasets.store.Transitions` with the run's reward weights) also on the expert episodes
+    (``kinds["experts"]``: every one, terminated or not)."""
     from ..agents import SAC, load_checkpoint
     from ..agents.config import config_from_dict
 
@@ -71,32 +100,18 @@ def calibrate(run: str | Path, n_episodes: int = 50) -> dict[str, Any]:
     agent = SAC(obs.shape[1], act.shape[1], cfg.sac, seed=0)
     agent.load_state_dict(ck["agent"])
     gamma = cfg.sac.gamma
-    rows: dict[str, list[dict[str, float]]] = {"terminated": [], "time_limit": []}
-    with torch.no_grad():
-        for a, b, term in episodes_of(obs, nxt, done)[-n_episodes:]:
-            q = agent.q(torch.as_tensor(obs[a:b]), torch.as_tensor(act[a:b])).min(0).values.numpy()
-            tail = 0.0
-            if not term:
-                last = torch.as_tensor(nxt[b - 1:b])
-                tail = float(agent.target(last)[0]) if agent.v is not None else \
-                    float(agent.target(last, agent.policy.deterministic(last)).min(0).values[0])
-            g = returns_to_go(rew[a:b], gamma, tail)
-            rows["terminated" if term else "time_limit"].append(
-                {"steps": b - a, "q_mean": float(q.mean()), "g_mean": float(g.mean()), "q0": float(q[0]),
-                 "g0": float(g[0]), "return": float(rew[a:b].sum())})
+    rows = _score(agent, obs, act, rew, nxt, episodes_of(obs, nxt, done)[-n_episodes:], gamma)
     out: dict[str, Any] = {"run": str(run), "episode": int(ck["episode"]), "variant": cfg.sac.variant,
                            "n_critics": cfg.sac.n_critics, "layer_norm": cfg.sac.layer_norm, "gamma": gamma,
-                           "kinds": {}}
-    for kind, rs in rows.items():
-        if not rs:
-            continue
-        w = np.array([r["steps"] for r in rs], float)
-        qm, gm = np.array([r["q_mean"] for r in rs]), np.array([r["g_mean"] for r in rs])
-        out["kinds"][kind] = {
-            "episodes": len(rs), "q_mean": float(np.average(qm, weights=w)), "g_mean": float(np.average(gm, weights=w)),
-            "bias": float(np.average(qm - gm, weights=w)),
-            "q0_median": float(np.median([r["q0"] for r in rs])), "g0_median": float(np.median([r["g0"] for r in rs])),
-            "return_median": float(np.median([r["return"] for r in rs]))}
+                           "kinds": {kind: _summary(rs) for kind, rs in rows.items() if rs}}
+    if demos is not None:
+        ids = np.asarray(demos.episode_ids)
+        cuts = np.flatnonzero(np.diff(ids)) + 1
+        starts, stops = np.r_[0, cuts], np.r_[cuts, len(ids)]
+        segs = [(int(a), int(b), bool(demos.terminations[b - 1])) for a, b in zip(starts, stops, strict=True)]
+        d = _score(agent, demos.observations.astype(np.float32), demos.actions.astype(np.float32),
+                   np.asarray(demos.rewards, float), demos.next_observations.astype(np.float32), segs, gamma)
+        out["kinds"]["experts"] = _summary(d["terminated"] + d["time_limit"])
     return out
 
 
