@@ -265,9 +265,9 @@ def _check_choice(obj, name: str, allowed: tuple[str, ...]) -> None:
 # --- presets ------------------------------------------------------------------------------------------------
 # paper: the paper's SAC and schedule as published (V, one Q, pi; fixed alpha 0.2; 1000 demo updates, then an update
 # every 5 steps, 4 replay : 1 expert). LayerNorm in V and Q is the one choice the paper leaves open that mattered
-# (issue 13, README "Why the paper preset did not learn"): without it, 0 successes in 250 episodes (seed 0) and a
-# second Q did not help (1 in 65); with it, seeds 0 and 1 first passed at episodes 47 and 23. sac.layer_norm=false
-# gives the literal variant back.
+# (issue 13, README "Why the paper preset did not learn"): without it, 0 successes in 251 episodes (seed 0) and a
+# second Q did not help (1 in 66); with it, seeds 0, 1 and 2 first passed at episodes 47, 23 and 19 (steadily on
+# seed 1 only). sac.layer_norm=false gives the literal variant back.
 PRESETS: dict[str, TrainConfig] = {
     "paper": TrainConfig(
         SACConfig(variant="paper", n_critics=1, critic_subset=1, layer_norm=True, alpha=0.2, learn_alpha=False),
