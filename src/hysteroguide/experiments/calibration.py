@@ -22,7 +22,7 @@ import numpy as np
 
 
 class CalibrationError(ValueError):
-    """A run folder that cannot be scored (no checkpoint, a replay buffer that wrapped around)."""
+    """A run folder that cannot be scored (no or a damaged checkpoint, a replay buffer that wrapped around)."""
 
 
 def episodes_of(obs: np.ndarray, next_obs: np.ndarray, done: np.ndarray) -> list[tuple[int, int, bool]]:
@@ -77,9 +77,9 @@ def _summary(rs: list[dict[str, float]]) -> dict[str, float]:
 def calibrate(run: str | Path, n_episodes: int = 50, demos: Any = None) -> dict[str, Any]:
     """The critic of ``run``'s last checkpoint against the returns of its last ``n_episodes`` whole episodes, by
     how they ended (``kinds["terminated"]``, ``kinds["time_limit"]``); with ``demos`` (a
-    :class:`~hysteroguide.datasets.store.Transitions` with the run's reward weights) also on the expert episodes
+    :class:`~hysteroguide.datasets.store.Transitions` with the rewards the run learned from) also on the expert episodes
     (``kinds["experts"]``: every one, terminated or not)."""
-    from ..agents import SAC, load_checkpoint
+    from ..agents import SAC, TrainingError, load_checkpoint
     from ..agents.config import config_from_dict
 
     run = Path(run)
@@ -88,7 +88,10 @@ def calibrate(run: str | Path, n_episodes: int = 50, demos: Any = None) -> dict[
         raise CalibrationError(f"{path}: no checkpoint (a training run folder is needed)")
     if n_episodes < 1:
         raise CalibrationError(f"n_episodes={n_episodes} must be at least 1")
-    ck = load_checkpoint(path)
+    try:
+        ck = load_checkpoint(path)
+    except TrainingError as exc:  # a damaged or foreign file: one line, as the other bad inputs
+        raise CalibrationError(str(exc)) from None
     cfg = config_from_dict(ck["config"])
     if cfg.sac.observation != "paper":
         raise CalibrationError(f"{path}: sac.observation={cfg.sac.observation!r}; only the paper state is scored")
