@@ -36,7 +36,7 @@ from hysteroguide.physics.types import PHYSICS_DT_S  # noqa: E402
 PHASES = {
     "corotational_forces": "elastic forces (numba)",
     "viscoelastic_forces": "elastic forces (numba)",
-    "solve' of 'SuperLU": "sparse back-substitution (1 per step)",
+    "_cholesky.py:_solve": "sparse back-substitution (1 per step; block Cholesky, numba)",
     "compliance_response": "contact response from the A^-1 rows (numba)",
     "add_support_forces": "elastic forces (numba)",
     "assemble_contact": "contact rows + Delassus operator (numba)",
@@ -110,8 +110,8 @@ def profile_fem(anatomy) -> list[tuple[str, float]]:
     stats = pstats.Stats(prof)
     total = rec.step_time_s  # the sim's steps alone, as steps/s (the scripted path's geometry is not physics)
     phases: dict[str, float] = {}
-    for (_, _, name), (_, _, tottime, _, _) in stats.stats.items():  # type: ignore[attr-defined]
-        label = next((lab for key, lab in PHASES.items() if key in name), None)
+    for (file, _, name), (_, _, tottime, _, _) in stats.stats.items():  # type: ignore[attr-defined]
+        label = next((lab for key, lab in PHASES.items() if key in f"{Path(file).name}:{name}"), None)
         if label is not None:
             phases[label] = phases.get(label, 0.0) + tottime
     phases["Python glue (numpy calls, coupling, bookkeeping)"] = max(total - sum(phases.values()), 0.0)

@@ -47,48 +47,125 @@ def element_stiffness(rest: np.ndarray, tets: np.ndarray, young: np.ndarray, nu:
     return K, Dm_inv, vol
 
 
+SMALL_H2 = 1e-2  # (|omega| / 2)^2 below which the half-angle series replace sin and cos (error < 3e-17)
+CONVERGED_W2 = 1e-14  # |omega|^2 of an update below which an element's rotation is converged (|omega| < 1e-7 rad)
+
+
 @njit(cache=_CACHE, fastmath=True, inline="always")
-def _polar_rotation(quats, e, f00, f01, f02, f10, f11, f12, f20, f21, f22, max_iter):
-    """Rotation of F (scalars, row-major), warm-started from and written back to the quaternion quats[e]
-    (Mueller et al. 2016, robust for inverted elements). Returns R row-major as 9 scalars. Scalars throughout
-    (issue 16): with arrays and calls per element the rotation cost more than the rest of the force pass."""
-    q0, q1, q2, q3 = quats[e, 0], quats[e, 1], quats[e, 2], quats[e, 3]
+def _omega(q0, q1, q2, q3, f00, f01, f02, f10, f11, f12, f20, f21, f22):
+    """The rotation update of Mueller et al. (2016; robust for inverted elements) for the unit quaternion q and
+    F (scalars, row-major): omega = sum_c R[:, c] x F[:, c] / |sum_c R[:, c] . F[:, c]|."""
+    r00, r01, r02 = 1 - 2 * (q2 * q2 + q3 * q3), 2 * (q1 * q2 - q0 * q3), 2 * (q1 * q3 + q0 * q2)
+    r10, r11, r12 = 2 * (q1 * q2 + q0 * q3), 1 - 2 * (q1 * q1 + q3 * q3), 2 * (q2 * q3 - q0 * q1)
+    r20, r21, r22 = 2 * (q1 * q3 - q0 * q2), 2 * (q2 * q3 + q0 * q1), 1 - 2 * (q1 * q1 + q2 * q2)
+    ox = (r10 * f20 - r20 * f10) + (r11 * f21 - r21 * f11) + (r12 * f22 - r22 * f12)
+    oy = (r20 * f00 - r00 * f20) + (r21 * f01 - r01 * f21) + (r22 * f02 - r02 * f22)
+    oz = (r00 * f10 - r10 * f00) + (r01 * f11 - r11 * f01) + (r02 * f12 - r12 * f02)
+    den = (r00 * f00 + r10 * f10 + r20 * f20) + (r01 * f01 + r11 * f11 + r21 * f21) + \
+        (r02 * f02 + r12 * f12 + r22 * f22)
+    sc = 1.0 / (abs(den) + 1e-9)
+    return ox * sc, oy * sc, oz * sc
+
+
+@njit(cache=_CACHE, fastmath=True, inline="always")
+def _half_angle_series(h2):
+    """cos h and sin(h) / |omega| (h = |omega| / 2, h2 = h^2) by their Taylor series to h^8: below SMALL_H2 the
+    error is under 3e-17, with no sqrt, sin or cos (and a loop of them vectorises)."""
+    ch = 1.0 - h2 * (0.5 - h2 * (1.0 / 24.0 - h2 * (1.0 / 720.0 - h2 * (1.0 / 40320.0))))
+    sh = 0.5 * (1.0 - h2 * (1.0 / 6.0 - h2 * (1.0 / 120.0 - h2 * (1.0 / 5040.0 - h2 * (1.0 / 362880.0)))))
+    return ch, sh
+
+
+@njit(cache=_CACHE, fastmath=True, inline="always")
+def _turn(q0, q1, q2, q3, ox, oy, oz, ch, sh):
+    """q turned by the rotation vector omega (as cos h, sin(h) / |omega|), normalised."""
+    d1, d2, d3 = ox * sh, oy * sh, oz * sh
+    n0 = ch * q0 - d1 * q1 - d2 * q2 - d3 * q3
+    n1 = ch * q1 + d1 * q0 + d2 * q3 - d3 * q2
+    n2 = ch * q2 - d1 * q3 + d2 * q0 + d3 * q1
+    n3 = ch * q3 + d1 * q2 - d2 * q1 + d3 * q0
+    nn = 1.0 / np.sqrt(n0 * n0 + n1 * n1 + n2 * n2 + n3 * n3)
+    return n0 * nn, n1 * nn, n2 * nn, n3 * nn
+
+
+@njit(cache=_CACHE, fastmath=True)
+def _polar_rotation(Q, e, f00, f01, f02, f10, f11, f12, f20, f21, f22, max_iter):
+    """Up to ``max_iter`` iterations of the rotation of F (scalars, row-major) for element e, warm-started from
+    and written back to its quaternion Q[:, e] (4, M); an update of any size (sin and cos beyond the series)."""
+    q0, q1, q2, q3 = Q[0, e], Q[1, e], Q[2, e], Q[3, e]
     for _ in range(max_iter):
-        r00, r01, r02 = 1 - 2 * (q2 * q2 + q3 * q3), 2 * (q1 * q2 - q0 * q3), 2 * (q1 * q3 + q0 * q2)
-        r10, r11, r12 = 2 * (q1 * q2 + q0 * q3), 1 - 2 * (q1 * q1 + q3 * q3), 2 * (q2 * q3 - q0 * q1)
-        r20, r21, r22 = 2 * (q1 * q3 - q0 * q2), 2 * (q2 * q3 + q0 * q1), 1 - 2 * (q1 * q1 + q2 * q2)
-        # omega = sum_c R[:, c] x F[:, c] / |sum_c R[:, c] . F[:, c]|
-        ox = (r10 * f20 - r20 * f10) + (r11 * f21 - r21 * f11) + (r12 * f22 - r22 * f12)
-        oy = (r20 * f00 - r00 * f20) + (r21 * f01 - r01 * f21) + (r22 * f02 - r02 * f22)
-        oz = (r00 * f10 - r10 * f00) + (r01 * f11 - r11 * f01) + (r02 * f12 - r12 * f02)
-        den = (r00 * f00 + r10 * f10 + r20 * f20) + (r01 * f01 + r11 * f11 + r21 * f21) + \
-            (r02 * f02 + r12 * f12 + r22 * f22)
-        sc = 1.0 / (abs(den) + 1e-9)
-        ox *= sc
-        oy *= sc
-        oz *= sc
+        ox, oy, oz = _omega(q0, q1, q2, q3, f00, f01, f02, f10, f11, f12, f20, f21, f22)
         w2 = ox * ox + oy * oy + oz * oz
-        if w2 < 1e-14:  # |omega| < 1e-7 rad; warm-started elements converge in one or two iterations
+        if w2 < CONVERGED_W2:  # warm-started elements converge in one or two iterations
             break
-        h2 = 0.25 * w2  # (|omega| / 2)^2
-        if h2 < 1e-6:  # Taylor series of cos h and sin(h)/|omega| (to 1e-19 here): no sqrt, sin, cos
-            ch = 1.0 - h2 * (0.5 - h2 * (1.0 / 24.0))
-            sh = 0.5 * (1.0 - h2 * (1.0 / 6.0 - h2 * (1.0 / 120.0)))
+        h2 = 0.25 * w2
+        if h2 < SMALL_H2:
+            ch, sh = _half_angle_series(h2)
         else:
             w = np.sqrt(w2)
             ch = np.cos(0.5 * w)
             sh = np.sin(0.5 * w) / w
-        dq0, dq1, dq2, dq3 = ch, ox * sh, oy * sh, oz * sh
-        n0 = dq0 * q0 - dq1 * q1 - dq2 * q2 - dq3 * q3
-        n1 = dq0 * q1 + dq1 * q0 + dq2 * q3 - dq3 * q2
-        n2 = dq0 * q2 - dq1 * q3 + dq2 * q0 + dq3 * q1
-        n3 = dq0 * q3 + dq1 * q2 - dq2 * q1 + dq3 * q0
-        nn = 1.0 / np.sqrt(n0 * n0 + n1 * n1 + n2 * n2 + n3 * n3)
-        q0, q1, q2, q3 = n0 * nn, n1 * nn, n2 * nn, n3 * nn
-    quats[e, 0], quats[e, 1], quats[e, 2], quats[e, 3] = q0, q1, q2, q3
-    return (1 - 2 * (q2 * q2 + q3 * q3), 2 * (q1 * q2 - q0 * q3), 2 * (q1 * q3 + q0 * q2),
-            2 * (q1 * q2 + q0 * q3), 1 - 2 * (q1 * q1 + q3 * q3), 2 * (q2 * q3 - q0 * q1),
-            2 * (q1 * q3 - q0 * q2), 2 * (q2 * q3 + q0 * q1), 1 - 2 * (q1 * q1 + q2 * q2))
+        q0, q1, q2, q3 = _turn(q0, q1, q2, q3, ox, oy, oz, ch, sh)
+    Q[0, e], Q[1, e], Q[2, e], Q[3, e] = q0, q1, q2, q3
+
+
+@njit(cache=_CACHE, fastmath=True, error_model="numpy")  # numpy: no zero-division branch (it vectorises)
+def _element_rotations(x, rest, tets, Dm_inv, quats, max_iter, H, Q, left):
+    """The displacement gradients H (9, M) of every element and their rotations, warm-started from and written
+    back to ``quats`` (M, 4): the same iterations as one element at a time, element-wise in structure-of-arrays
+    form so that the loop over elements vectorises (issue 16: the iterations' dependency chain of ~100 cycles
+    per element and iteration took 3/4 of the force pass). An element whose update needs sin and cos (turned by
+    more than 0.2 rad since the last iteration: rare) stops there and finishes its iterations alone."""
+    m = tets.shape[0]
+    for e in range(m):
+        n0, n1, n2, n3 = tets[e, 0], tets[e, 1], tets[e, 2], tets[e, 3]
+        u0x, u0y, u0z = x[n0, 0] - rest[n0, 0], x[n0, 1] - rest[n0, 1], x[n0, 2] - rest[n0, 2]
+        ax = x[n1, 0] - rest[n1, 0] - u0x
+        ay = x[n1, 1] - rest[n1, 1] - u0y
+        az = x[n1, 2] - rest[n1, 2] - u0z
+        bx = x[n2, 0] - rest[n2, 0] - u0x
+        by = x[n2, 1] - rest[n2, 1] - u0y
+        bz = x[n2, 2] - rest[n2, 2] - u0z
+        cx = x[n3, 0] - rest[n3, 0] - u0x
+        cy = x[n3, 1] - rest[n3, 1] - u0y
+        cz = x[n3, 2] - rest[n3, 2] - u0z
+        d00, d01, d02 = Dm_inv[e, 0, 0], Dm_inv[e, 0, 1], Dm_inv[e, 0, 2]
+        d10, d11, d12 = Dm_inv[e, 1, 0], Dm_inv[e, 1, 1], Dm_inv[e, 1, 2]
+        d20, d21, d22 = Dm_inv[e, 2, 0], Dm_inv[e, 2, 1], Dm_inv[e, 2, 2]
+        H[0, e], H[1, e], H[2, e] = ax * d00 + bx * d10 + cx * d20, ax * d01 + bx * d11 + cx * d21, \
+            ax * d02 + bx * d12 + cx * d22
+        H[3, e], H[4, e], H[5, e] = ay * d00 + by * d10 + cy * d20, ay * d01 + by * d11 + cy * d21, \
+            ay * d02 + by * d12 + cy * d22
+        H[6, e], H[7, e], H[8, e] = az * d00 + bz * d10 + cz * d20, az * d01 + bz * d11 + cz * d21, \
+            az * d02 + bz * d12 + cz * d22
+        for c in range(4):
+            Q[c, e] = quats[e, c]
+        left[e] = 0
+    h00, h01, h02, h10, h11, h12, h20, h21, h22 = H[0], H[1], H[2], H[3], H[4], H[5], H[6], H[7], H[8]
+    q0a, q1a, q2a, q3a = Q[0], Q[1], Q[2], Q[3]
+    for it in range(max_iter):
+        for e in range(m):  # no branch: selects (vectorises)
+            q0, q1, q2, q3 = q0a[e], q1a[e], q2a[e], q3a[e]
+            ox, oy, oz = _omega(q0, q1, q2, q3, 1.0 + h00[e], h01[e], h02[e], h10[e], 1.0 + h11[e], h12[e],
+                                h20[e], h21[e], 1.0 + h22[e])
+            w2 = ox * ox + oy * oy + oz * oz
+            h2 = 0.25 * w2
+            ch, sh = _half_angle_series(h2)
+            n0, n1, n2, n3 = _turn(q0, q1, q2, q3, ox, oy, oz, ch, sh)
+            move = (w2 >= CONVERGED_W2) & (left[e] == 0)
+            small = h2 < SMALL_H2
+            ok = move & small
+            q0a[e] = n0 if ok else q0
+            q1a[e] = n1 if ok else q1
+            q2a[e] = n2 if ok else q2
+            q3a[e] = n3 if ok else q3
+            left[e] = max_iter - it if move & (h2 >= SMALL_H2) else left[e]
+    for e in range(m):
+        if left[e] > 0:
+            _polar_rotation(Q, e, 1.0 + h00[e], h01[e], h02[e], h10[e], 1.0 + h11[e], h12[e], h20[e], h21[e],
+                            1.0 + h22[e], left[e])
+        for c in range(4):
+            quats[e, c] = Q[c, e]
 
 
 @njit(cache=_CACHE)
@@ -104,34 +181,22 @@ def element_lame(young, nu, vol):
 
 
 @njit(cache=_CACHE, fastmath=True, inline="always")
-def _corotated_strain(e, x, rest, tets, Dm_inv, quats, R, eps, max_iter):
-    """R_e (warm-started polar rotation of F = Ds Dm^-1, into R) and the small strain of the element in its
-    unrotated frame, eps = sym(R^T F) - I, as (xx, yy, zz, yz, xz, xy) (tensor components, not engineering
-    shears).
+def _corotated_strain(e, H, quats, R, eps):
+    """R_e (into R, from the element's quaternion after :func:`_element_rotations`) and the small strain of the
+    element in its unrotated frame, eps = sym(R^T F) - I, as (xx, yy, zz, yz, xz, xy) (tensor components, not
+    engineering shears).
 
     For linear tetrahedra the unrotated displacement u_a = R^T x_a - X_a has the gradient sum_a u_a g_a^T =
     R^T F - I (sum_a X_a g_a^T = I), so this is the strain of R_e^T x_e - X_e without forming it. F = I + H with
     H the gradient of the displacement x - X: an element at rest gets exactly R = I and eps = 0 (no force from
     the rounding of Ds Dm^-1), and small strains keep their digits."""
-    n0, n1, n2, n3 = tets[e, 0], tets[e, 1], tets[e, 2], tets[e, 3]
-    u0x, u0y, u0z = x[n0, 0] - rest[n0, 0], x[n0, 1] - rest[n0, 1], x[n0, 2] - rest[n0, 2]
-    ax = x[n1, 0] - rest[n1, 0] - u0x
-    ay = x[n1, 1] - rest[n1, 1] - u0y
-    az = x[n1, 2] - rest[n1, 2] - u0z
-    bx = x[n2, 0] - rest[n2, 0] - u0x
-    by = x[n2, 1] - rest[n2, 1] - u0y
-    bz = x[n2, 2] - rest[n2, 2] - u0z
-    cx = x[n3, 0] - rest[n3, 0] - u0x
-    cy = x[n3, 1] - rest[n3, 1] - u0y
-    cz = x[n3, 2] - rest[n3, 2] - u0z
-    d00, d01, d02 = Dm_inv[e, 0, 0], Dm_inv[e, 0, 1], Dm_inv[e, 0, 2]
-    d10, d11, d12 = Dm_inv[e, 1, 0], Dm_inv[e, 1, 1], Dm_inv[e, 1, 2]
-    d20, d21, d22 = Dm_inv[e, 2, 0], Dm_inv[e, 2, 1], Dm_inv[e, 2, 2]
-    h00, h01, h02 = ax * d00 + bx * d10 + cx * d20, ax * d01 + bx * d11 + cx * d21, ax * d02 + bx * d12 + cx * d22
-    h10, h11, h12 = ay * d00 + by * d10 + cy * d20, ay * d01 + by * d11 + cy * d21, ay * d02 + by * d12 + cy * d22
-    h20, h21, h22 = az * d00 + bz * d10 + cz * d20, az * d01 + bz * d11 + cz * d21, az * d02 + bz * d12 + cz * d22
-    r00, r01, r02, r10, r11, r12, r20, r21, r22 = _polar_rotation(
-        quats, e, 1.0 + h00, h01, h02, h10, 1.0 + h11, h12, h20, h21, 1.0 + h22, max_iter)
+    q0, q1, q2, q3 = quats[e, 0], quats[e, 1], quats[e, 2], quats[e, 3]
+    r00, r01, r02 = 1 - 2 * (q2 * q2 + q3 * q3), 2 * (q1 * q2 - q0 * q3), 2 * (q1 * q3 + q0 * q2)
+    r10, r11, r12 = 2 * (q1 * q2 + q0 * q3), 1 - 2 * (q1 * q1 + q3 * q3), 2 * (q2 * q3 - q0 * q1)
+    r20, r21, r22 = 2 * (q1 * q3 - q0 * q2), 2 * (q2 * q3 + q0 * q1), 1 - 2 * (q1 * q1 + q2 * q2)
+    h00, h01, h02 = H[0, e], H[1, e], H[2, e]
+    h10, h11, h12 = H[3, e], H[4, e], H[5, e]
+    h20, h21, h22 = H[6, e], H[7, e], H[8, e]
     R[0, 0], R[0, 1], R[0, 2] = r00, r01, r02
     R[1, 0], R[1, 1], R[1, 2] = r10, r11, r12
     R[2, 0], R[2, 1], R[2, 2] = r20, r21, r22
@@ -197,8 +262,11 @@ def corotational_forces(x, rest, tets, Dm_inv, lame, quats, out, max_iter):
     out[:] = 0.0
     R = np.empty((3, 3))
     eps = np.empty(6)
-    for e in range(tets.shape[0]):
-        _corotated_strain(e, x, rest, tets, Dm_inv, quats, R, eps, max_iter)
+    m = tets.shape[0]
+    H, Q, left = np.empty((9, m)), np.empty((4, m)), np.empty(m, dtype=np.int64)
+    _element_rotations(x, rest, tets, Dm_inv, quats, max_iter, H, Q, left)
+    for e in range(m):
+        _corotated_strain(e, H, quats, R, eps)
         _scatter_stress(e, tets, Dm_inv, lame, R, eps, out)
 
 
@@ -221,8 +289,11 @@ def viscoelastic_forces(x, rest, tets, Dm_inv, lame, quats, out, max_iter, hist,
     eps = np.empty(6)
     eff = np.empty(6)
     nb = decay.shape[0]
-    for e in range(tets.shape[0]):
-        _corotated_strain(e, x, rest, tets, Dm_inv, quats, R, eps, max_iter)
+    m = tets.shape[0]
+    H, Q, left = np.empty((9, m)), np.empty((4, m)), np.empty(m, dtype=np.int64)
+    _element_rotations(x, rest, tets, Dm_inv, quats, max_iter, H, Q, left)
+    for e in range(m):
+        _corotated_strain(e, H, quats, R, eps)
         for j in range(6):
             eff[j] = g_inf * eps[j]
         for b in range(nb):

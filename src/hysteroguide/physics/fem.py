@@ -12,11 +12,12 @@ K0 instead of R K0 R^T. The cervix deforms by millimetres around a canal whose e
 constant matrix keeps the solve stable without re-factorising (re-assembling and re-factorising each step ran
 ~23 steps/s in prototypes, SPEC §2). Rayleigh damping: C = alpha M + beta (K0 + Ks), beta from the measured loss
 tangent (``AnatomyParams.rayleigh_stiffness_s``), alpha = 0 (no tissue data for mass damping). Anchored nodes are
-removed from the system (Dirichlet); ``Ks`` are the zero-length support springs of the corpus.
+removed from the system (Dirichlet); ``Ks`` are the zero-length support springs of the corpus. The matrix is
+factorised as L L^T in 3 x 3 node blocks (:mod:`._cholesky`; SuperLU's L U before issue 16's speed-up).
 
 **Warped matrix at large rotation** (issue 16). When an element has turned more than ``WARP_ENTER_DEG`` from
 the rotations the matrix holds, the matrix is rebuilt with every element's current rotation, sum_e R_e K_e R_e^T
-(stiffness warping, Mueller et al. 2002), and factorised again (~0.1 s); while warped it is rebuilt when an element
+(stiffness warping, Mueller et al. 2002), and factorised again (~30 ms); while warped it is rebuilt when an element
 has turned ``WARP_UPDATE_DEG`` from the rotations it holds, and the rest matrix comes back (its factorisation kept)
 once every element is within ``WARP_EXIT_DEG`` of rest. Passages stay below the entry angle (the default agent
 44-50 degrees, the centreline script 31), so they step with the rest matrix as before; a scope levering the
@@ -28,10 +29,10 @@ from __future__ import annotations
 
 import numpy as np
 import scipy.sparse as sp
-import scipy.sparse.linalg as spla
 
 from ..anatomy import Anatomy
 from . import _fem_kernels as kern
+from ._cholesky import BlockCholesky
 from .tissue import TissueModel
 
 ROTATION_ITERATIONS_PER_STEP = 3
@@ -179,9 +180,11 @@ class CorotationalFEM:
         self.warps = 0  # rebuilds of the warped matrix since reset
         self.reset()
 
-    def _factorise(self, A: sp.spmatrix):
-        A_ff = sp.csc_matrix(A)[self.free_dofs][:, self.free_dofs]
-        return spla.splu(A_ff, permc_spec="MMD_AT_PLUS_A", diag_pivot_thresh=0.0, options={"SymmetricMode": True})
+    def _factorise(self, A: sp.spmatrix) -> BlockCholesky:
+        """The block Cholesky factor of A on the free DOFs (whole nodes); a warped matrix reuses the rest
+        matrix's order and symbolic factor (the same blocks)."""
+        A_ff = sp.csr_matrix(A)[self.free_dofs][:, self.free_dofs]
+        return BlockCholesky(A_ff, like=getattr(self, "_lu_rest", None))
 
     # --- state -----------------------------------------------------------------------------------------
     def reset(self) -> None:
