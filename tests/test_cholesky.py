@@ -18,7 +18,7 @@ def _block_spd(n: int, seed: int, density: float = 0.08) -> sp.csr_matrix:
     """A random symmetric positive definite matrix of 3 x 3 blocks on a random node graph."""
     rng = np.random.default_rng(seed)
     graph = sp.random(n, n, density=density, random_state=seed, format="coo")
-    pairs = {(min(i, j), max(i, j)) for i, j in zip(graph.row, graph.col) if i != j}
+    pairs = {(min(i, j), max(i, j)) for i, j in zip(graph.row, graph.col, strict=True) if i != j}
     rows, cols, vals = [], [], []
     for i, j in sorted(pairs):
         block = rng.normal(size=(3, 3))
