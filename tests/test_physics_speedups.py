@@ -1,6 +1,10 @@
-"""The block Cholesky solve of the implicit matrix and the vectorised rotation pass (issue 16's speed-ups)."""
+"""Issue 16's speed-ups: the block Cholesky solve of the implicit matrix, the vectorised rotation pass, and the
+scripted passage unchanged by them."""
 
 from __future__ import annotations
+
+import hashlib
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -10,8 +14,10 @@ from scipy.spatial.transform import Rotation
 
 from hysteroguide.anatomy import AnatomyParams, build_anatomy
 from hysteroguide.physics import _fem_kernels as kern
+from hysteroguide.physics import run_insertion
 from hysteroguide.physics._cholesky import BlockCholesky
 from hysteroguide.physics.fem import CorotationalFEM
+from hysteroguide.physics.fem_sim import FemTissueSim
 
 
 def _block_spd(n: int, seed: int, density: float = 0.08) -> sp.csr_matrix:
@@ -137,3 +143,25 @@ def test_vectorised_rotations_equal_the_element_at_a_time_iteration(max_iter):
             F = turn[e].as_matrix() @ strain[e]
             U, _, Vt = np.linalg.svd(F)
             np.testing.assert_allclose(R[e], U @ Vt, atol=1e-6)
+
+
+REFERENCE = Path(__file__).parent / "data" / "scripted_passage_2dee5fd.npz"
+
+
+def test_the_scripted_passage_is_the_one_of_the_solver_before_the_speed_ups():
+    """Issue 16: the faster step gives the same trajectory as the old one. The reference is the scripted passage
+    on the default anatomy recorded with commit 2dee5fd (SuperLU, scalar rotations): every step's force on the
+    scope and tip position, and the tissue's final node positions."""
+    ref = np.load(REFERENCE)
+    anatomy = build_anatomy(AnatomyParams())
+    digest = hashlib.sha256(np.ascontiguousarray(np.round(anatomy.nodes, 9)).tobytes()
+                            + np.ascontiguousarray(anatomy.tets, dtype=np.int64).tobytes()).hexdigest()
+    if digest != str(ref["mesh_sha256"]):
+        pytest.skip("the default anatomy's mesh differs from the reference's (another gmsh build): "
+                    "the comparison needs the same mesh")
+    sim = FemTissueSim(anatomy)
+    rec = run_insertion(sim)
+    assert rec.steps == int(ref["steps"])
+    np.testing.assert_allclose(rec.force_n, ref["force_n"], rtol=0, atol=1e-9)  # N (peak ~1.9 N)
+    np.testing.assert_allclose(rec.tip_m, ref["tip_m"], rtol=0, atol=1e-12)  # m
+    np.testing.assert_allclose(sim.fem.x, ref["final_nodes_m"], rtol=0, atol=1e-12)  # m
