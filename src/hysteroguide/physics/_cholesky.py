@@ -19,7 +19,8 @@ import scipy.sparse as sp
 import scipy.sparse.linalg as spla
 from numba import njit
 
-_CACHE = True
+_CACHE = True  # no fastmath: the same bits whether _solve runs alone or inlined in _solve_columns (a cached
+# callee and a freshly compiled one must agree: see _fem_kernels._element_rotations)
 
 
 def node_order(pattern: sp.spmatrix) -> np.ndarray:
@@ -54,7 +55,7 @@ def symbolic(lower: sp.csc_matrix) -> tuple[np.ndarray, np.ndarray]:
     return col_ptr, rows
 
 
-@njit(cache=_CACHE, fastmath=True)
+@njit(cache=_CACHE)
 def _factor(col_ptr, rows, row_ptr, row_pos, a_blocks, a_diag, L, d_inv):
     """Left-looking block Cholesky: L (nnz, 3, 3) the blocks below the diagonal (L_ij, i > j), d_inv (n, 3, 3) the
     inverses of the diagonal blocks' lower Cholesky factors. ``a_blocks`` are A's blocks on L's pattern (zero on
@@ -127,7 +128,7 @@ def _column_of(col_ptr, pos):
     return lo
 
 
-@njit(cache=_CACHE, fastmath=True)
+@njit(cache=_CACHE)
 def _solve(col_ptr, rows, L, d_inv, order, rhs, y, out):
     """out = A^-1 rhs, rhs and out (n, 3) in node order, y a workspace of their shape: y = rhs in the factor's
     order, forward L z = y by columns, backward L^T x = z, out = x in node order."""

@@ -51,7 +51,7 @@ SMALL_H2 = 1e-2  # (|omega| / 2)^2 below which the half-angle series replace sin
 CONVERGED_W2 = 1e-14  # |omega|^2 of an update below which an element's rotation is converged (|omega| < 1e-7 rad)
 
 
-@njit(cache=_CACHE, fastmath=True, inline="always")
+@njit(cache=_CACHE, inline="always")
 def _omega(q0, q1, q2, q3, f00, f01, f02, f10, f11, f12, f20, f21, f22):
     """The rotation update of Mueller et al. (2016; robust for inverted elements) for the unit quaternion q and
     F (scalars, row-major): omega = sum_c R[:, c] x F[:, c] / |sum_c R[:, c] . F[:, c]|."""
@@ -67,7 +67,7 @@ def _omega(q0, q1, q2, q3, f00, f01, f02, f10, f11, f12, f20, f21, f22):
     return ox * sc, oy * sc, oz * sc
 
 
-@njit(cache=_CACHE, fastmath=True, inline="always")
+@njit(cache=_CACHE, inline="always")
 def _half_angle_series(h2):
     """cos h and sin(h) / |omega| (h = |omega| / 2, h2 = h^2) by their Taylor series to h^8: below SMALL_H2 the
     error is under 3e-17, with no sqrt, sin or cos (and a loop of them vectorises)."""
@@ -76,7 +76,7 @@ def _half_angle_series(h2):
     return ch, sh
 
 
-@njit(cache=_CACHE, fastmath=True, inline="always")
+@njit(cache=_CACHE, inline="always")
 def _turn(q0, q1, q2, q3, ox, oy, oz, ch, sh):
     """q turned by the rotation vector omega (as cos h, sin(h) / |omega|), normalised."""
     d1, d2, d3 = ox * sh, oy * sh, oz * sh
@@ -88,7 +88,7 @@ def _turn(q0, q1, q2, q3, ox, oy, oz, ch, sh):
     return n0 * nn, n1 * nn, n2 * nn, n3 * nn
 
 
-@njit(cache=_CACHE, fastmath=True)
+@njit(cache=_CACHE)
 def _polar_rotation(Q, e, f00, f01, f02, f10, f11, f12, f20, f21, f22, max_iter):
     """Up to ``max_iter`` iterations of the rotation of F (scalars, row-major) for element e, warm-started from
     and written back to its quaternion Q[:, e] (4, M); an update of any size (sin and cos beyond the series)."""
@@ -109,7 +109,12 @@ def _polar_rotation(Q, e, f00, f01, f02, f10, f11, f12, f20, f21, f22, max_iter)
     Q[0, e], Q[1, e], Q[2, e], Q[3, e] = q0, q1, q2, q3
 
 
-@njit(cache=_CACHE, fastmath=True, error_model="numpy")  # numpy: no zero-division branch (it vectorises)
+# No fastmath in the force pass (here and in its callers): without contraction or reassociation a function gives
+# the same bits whether LLVM inlines it into its caller or not, vectorises its loop or not. With fastmath the
+# rotations, compiled afresh in one process and loaded from numba's cache in another (Ray's workers), differed by
+# 1e-15 N, and the Ray rollouts no longer equalled the serial ones. error_model="numpy": no zero-division branch,
+# so the loop vectorises.
+@njit(cache=_CACHE, error_model="numpy")
 def _element_rotations(x, rest, tets, Dm_inv, quats, max_iter, H, Q, left):
     """The displacement gradients H (9, M) of every element and their rotations, warm-started from and written
     back to ``quats`` (M, 4): the same iterations as one element at a time, element-wise in structure-of-arrays
@@ -180,7 +185,7 @@ def element_lame(young, nu, vol):
     return out
 
 
-@njit(cache=_CACHE, fastmath=True, inline="always")
+@njit(cache=_CACHE, inline="always")
 def _corotated_strain(e, H, quats, R, eps):
     """R_e (into R, from the element's quaternion after :func:`_element_rotations`) and the small strain of the
     element in its unrotated frame, eps = sym(R^T F) - I, as (xx, yy, zz, yz, xz, xy) (tensor components, not
@@ -209,7 +214,7 @@ def _corotated_strain(e, H, quats, R, eps):
     eps[5] = 0.5 * ((r00 * h01 + r10 * h11 + r20 * h21) + (r01 * h00 + r11 * h10 + r21 * h20) + (r01 + r10))
 
 
-@njit(cache=_CACHE, fastmath=True, inline="always")
+@njit(cache=_CACHE, inline="always")
 def _scatter_stress(e, tets, Dm_inv, lame, R, eps, out):
     """out_a -= V R sigma(eps) g_a for the element's four nodes (= R_e K_e u for the strain of u), with
     sigma = lambda tr(eps) I + 2 mu eps and g_a the shape-function gradients (rows of Dm^-1; g_0 = -sum)."""
@@ -250,7 +255,7 @@ def _scatter_stress(e, tets, Dm_inv, lame, R, eps, out):
     out[n0, 2] += f0z
 
 
-@njit(cache=_CACHE, fastmath=True)
+@njit(cache=_CACHE)
 def corotational_forces(x, rest, tets, Dm_inv, lame, quats, out, max_iter):
     """out = sum_e -R_e K_e (R_e^T x_e - X_e), from each element's corotated strain and stress (issue 16: the
     12 x 12 K_e product read 1.2 kB per element; this reads 11 numbers of material and shape); updates the
@@ -270,7 +275,7 @@ def corotational_forces(x, rest, tets, Dm_inv, lame, quats, out, max_iter):
         _scatter_stress(e, tets, Dm_inv, lame, R, eps, out)
 
 
-@njit(cache=_CACHE, fastmath=True)
+@njit(cache=_CACHE)
 def viscoelastic_forces(x, rest, tets, Dm_inv, lame, quats, out, max_iter, hist, eps_prev, decay, gain, g_inf, update,
                         predict):
     """Generalized-Maxwell co-rotational forces (physics/tissue.py): ``lame`` holds the instantaneous (E0)
