@@ -68,6 +68,21 @@ def test_force_zones_and_hysteresis():
     assert z.update(1.8, 0.1, green) == "green"
 
 
+def test_amber_after_a_dwell_with_bandwidth_feedback_and_red_at_once():
+    z = ForceZone(InstructorConfig(amber_entry_s=0.5))
+    green = 1.2
+    assert z.update(0.0, 1.3, green) == "green"  # above green, the dwell starts
+    assert z.update(0.4, 1.3, green) == "green"
+    assert z.update(0.45, 1.0, green) == "green"  # back below green: the dwell starts again
+    assert z.update(0.5, 1.3, green) == "green" and z.update(0.9, 1.3, green) == "green"
+    assert z.update(1.0, 1.3, green) == "amber"  # 0.5 s above green
+    assert z.update(1.1, 1.0, green) == "amber"  # leaving is the hysteresis, as without the dwell
+    z.reset()
+    assert z.update(0.0, 3.2, green) == "red"  # red (and STOP) need no dwell
+    z.reset()
+    assert z.update(0.0, 1.3, green) == "green" and z.update(0.1, 3.1, green) == "red"
+
+
 def test_green_never_extends_past_amber(default_anatomy):
     z = ForceZone(InstructorConfig())
     assert z.thresholds(10.0) == (3.0, 3.0, 5.0)

@@ -231,6 +231,18 @@ def test_study_seed_ranges_are_separate():
 
 
 # --- expert-likeness -------------------------------------------------------------------------------------------------
+def test_the_instructor_settings_reach_the_study_identity_only_when_tuned(tmp_path):
+    from hysteroguide.anatomy import AnatomyParams
+    from hysteroguide.evaluation.instructor_study import study_identity
+    from hysteroguide.instructor.config import InstructorConfig
+
+    plain = study_identity(StudyConfig(), "centreline", tmp_path, AnatomyParams())
+    assert "instructor" not in plain["config"]  # a default study keeps the identity of studies started before
+    tuned = study_identity(StudyConfig(instructor=InstructorConfig(amber_entry_s=0.5)), "centreline", tmp_path,
+                           AnatomyParams())
+    assert tuned["config"]["instructor"]["amber_entry_s"] == 0.5
+
+
 def test_likeness_classifier_cross_validates_and_separates():
     from hysteroguide.instructor.likeness import LIKENESS_FEATURES, LikenessClassifier
 

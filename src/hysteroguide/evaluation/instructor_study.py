@@ -40,6 +40,7 @@ import numpy as np
 from ..anatomy import AnatomyParams
 from ..experts.novice import NOVICE_TRIAL_LIMIT_S
 from ..experts.trials import Mapper
+from ..instructor.config import InstructorConfig
 from ..metrics import PAPER_METRICS, attempt_metrics
 from .follower import ARMS, CueFollower, FollowerConfig
 from .instructor_stats import BOOTSTRAP_RESAMPLES, finite_median, goals, summarise
@@ -66,6 +67,7 @@ class StudyConfig:
     held_out: bool = True  # report on the held-out seeds and styles; False: the tuning seeds (tuned styles only)
     arms: tuple[str, ...] = ARMS
     follower: FollowerConfig = field(default_factory=FollowerConfig)
+    instructor: InstructorConfig = field(default_factory=InstructorConfig)  # the instructor's settings (tuning)
     workers: int = 2
     bootstrap_resamples: int = BOOTSTRAP_RESAMPLES
     trial_limit_s: float = NOVICE_TRIAL_LIMIT_S  # shorter only for smoke runs (attempts then end in time_limit)
@@ -102,7 +104,8 @@ class _Worker:
 _worker: _Worker | None = None
 
 
-def _init_worker(params: AnatomyParams, policy_path: str, demos_root: str, trial_limit_s: float) -> None:
+def _init_worker(params: AnatomyParams, policy_path: str, demos_root: str, trial_limit_s: float,
+                 instructor_config: InstructorConfig | None = None) -> None:
     global _worker
     import torch
 
@@ -121,7 +124,7 @@ def _init_worker(params: AnatomyParams, policy_path: str, demos_root: str, trial
         agent = load_policy(policy_path)
         agent.check_env(env)
     cohort = ExpertCohort.from_demos(demos_root)
-    _worker = _Worker(env, Instructor(agent, cohort), agent, params)
+    _worker = _Worker(env, Instructor(agent, cohort, instructor_config), agent, params)
 
 
 def _follower_rng(seed: int, index: int) -> np.random.Generator:
@@ -240,7 +243,7 @@ def run_study(config: StudyConfig, *, policy_path: str | Path, demos_root: str |
     rows: list[dict[str, Any]] = list(previous.values())
     done = len(rows)
     workers = min(config.workers, max(len(jobs), 1), os.cpu_count() or 1)
-    init = (params, str(policy_path), str(demos_root), float(config.trial_limit_s))
+    init = (params, str(policy_path), str(demos_root), float(config.trial_limit_s), config.instructor)
     if mapper is not None:
         workers = 0  # whatever the mapper runs on
         for _, res in mapper(_job_task, [(init, j) for j in jobs]):
@@ -296,6 +299,7 @@ def run_study(config: StudyConfig, *, policy_path: str | Path, demos_root: str |
         "study_seed": config.seed,
         "trial_limit_s": config.trial_limit_s,
         "follower": dataclasses.asdict(config.follower),
+        "instructor": dataclasses.asdict(config.instructor),
         "policy": str(policy_path),
         "experts": str(demos_root),
         "anatomy": params.to_dict(),
@@ -316,6 +320,8 @@ def study_identity(config: StudyConfig, policy_path: str | Path, demos_root: str
     cfg = dataclasses.asdict(config)
     cfg.pop("workers")
     cfg.pop("n_novices")
+    if config.instructor == InstructorConfig():  # the default instructor: as studies started before the option
+        cfg.pop("instructor")
     policy = str(policy_path)
     digest = hashlib.sha256(Path(policy).read_bytes()).hexdigest() if Path(policy).is_file() else None
     return {"config": cfg, "policy": policy, "policy_sha256": digest, "experts": str(Path(demos_root).resolve()),

@@ -17,7 +17,9 @@ PRIORITY = {"safety": 0, "force": 1, "speed": 2, "direction": 3, "encouragement"
 
 class ForceZone:
     """green / amber / red / stop from |F| with hysteresis: a zone is entered at once when its threshold is
-    reached, and left (one level down) only after ``zone_release_s`` below ``zone_release_fraction`` of it."""
+    reached (amber from green only once |F| has stayed at or above the green threshold for ``amber_entry_s``:
+    bandwidth feedback), and left (one level down) only after ``zone_release_s`` below ``zone_release_fraction``
+    of it."""
 
     def __init__(self, config: InstructorConfig) -> None:
         self.config = config
@@ -26,6 +28,7 @@ class ForceZone:
     def reset(self) -> None:
         self.level = 0
         self._below_since: float | None = None
+        self._above_since: float | None = None  # green -> amber: since when |F| has been above green
         self.entered_at = 0.0
 
     def thresholds(self, green_max_n: float) -> tuple[float, float, float]:
@@ -35,8 +38,15 @@ class ForceZone:
     def update(self, t: float, force_n: float, green_max_n: float) -> str:
         up = self.thresholds(green_max_n)  # force at or above up[k] means level >= k + 1
         target = sum(force_n >= u for u in up)
+        if self.level == 0 and target == 1 and self.config.amber_entry_s > 0:  # bandwidth: amber after a dwell
+            if self._above_since is None:
+                self._above_since = t
+            if t - self._above_since < self.config.amber_entry_s - 1e-9:
+                return ZONES[0]
+        if target == 0:
+            self._above_since = None
         if target > self.level:
-            self.level, self._below_since, self.entered_at = target, None, t
+            self.level, self._below_since, self.entered_at, self._above_since = target, None, t, None
         elif target < self.level:
             if force_n < self.config.zone_release_fraction * up[self.level - 1]:
                 if self._below_since is None:
