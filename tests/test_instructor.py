@@ -52,7 +52,7 @@ def coach(default_anatomy):
 
 
 def test_force_zones_and_hysteresis():
-    z = ForceZone(InstructorConfig())
+    z = ForceZone(InstructorConfig(amber_entry_s=0.0))  # amber at once (the dwell: the next test)
     green = 1.2
     assert z.update(0.0, 1.0, green) == "green"
     assert z.update(0.1, 1.2, green) == "amber"  # entered at once at the threshold

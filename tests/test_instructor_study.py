@@ -231,16 +231,16 @@ def test_study_seed_ranges_are_separate():
 
 
 # --- expert-likeness -------------------------------------------------------------------------------------------------
-def test_the_instructor_settings_reach_the_study_identity_only_when_tuned(tmp_path):
+def test_the_instructor_settings_are_part_of_the_study_identity(tmp_path):
     from hysteroguide.anatomy import AnatomyParams
     from hysteroguide.evaluation.instructor_study import study_identity
     from hysteroguide.instructor.config import InstructorConfig
 
     plain = study_identity(StudyConfig(), "centreline", tmp_path, AnatomyParams())
-    assert "instructor" not in plain["config"]  # a default study keeps the identity of studies started before
-    tuned = study_identity(StudyConfig(instructor=InstructorConfig(amber_entry_s=0.5)), "centreline", tmp_path,
+    assert plain["config"]["instructor"]["amber_entry_s"] == InstructorConfig().amber_entry_s
+    tuned = study_identity(StudyConfig(instructor=InstructorConfig(amber_entry_s=1.0)), "centreline", tmp_path,
                            AnatomyParams())
-    assert tuned["config"]["instructor"]["amber_entry_s"] == 0.5
+    assert tuned["config"] != plain["config"]  # so --resume refuses to mix two instructors' attempts
 
 
 def test_likeness_classifier_cross_validates_and_separates():

@@ -319,9 +319,7 @@ def study_identity(config: StudyConfig, policy_path: str | Path, demos_root: str
 
     cfg = dataclasses.asdict(config)
     cfg.pop("workers")
-    cfg.pop("n_novices")
-    if config.instructor == InstructorConfig():  # the default instructor: as studies started before the option
-        cfg.pop("instructor")
+    cfg.pop("n_novices")  # the instructor's settings stay: a study started with other ones is not resumed
     policy = str(policy_path)
     digest = hashlib.sha256(Path(policy).read_bytes()).hexdigest() if Path(policy).is_file() else None
     return {"config": cfg, "policy": policy, "policy_sha256": digest, "experts": str(Path(demos_root).resolve()),

@@ -22,8 +22,11 @@ class InstructorConfig:
     red_max_n: float = 5.0  # red 3-5 N (IUD insertion 1.5-6.5 N [S]); STOP at 5 N: "warn at about 5 N" [E]
     zone_release_fraction: float = 0.9  # leave a zone only below 90 % of its threshold... [E]
     zone_release_s: float = 0.3  # ...held for 0.3 s (hysteresis, §4.2) [E]
-    amber_entry_s: float = 0.0  # amber only after |F| has stayed above green this long (bandwidth feedback for
-    # force, which Smit 2017 preferred to constant feedback [S]; red and STOP come at once); 0: at once [E]
+    amber_entry_s: float = 0.5  # amber only after |F| has stayed above green this long (bandwidth feedback for
+    # force, which Smit 2017 preferred to constant feedback [S]; red and STOP come at once). Tuned on the tuning
+    # novices (benchmarks/instructor_tuning.py, docs/instructor-tuning.json): at once (0), the light set off
+    # 26 light episodes a trial and the force-only arm cost +56 % F_i / +74 % t_e; after 0.5 s, 5.5 and +5 % / +5 %,
+    # and the full instructor went from -11 % / +4 % to -24 % / -25 %; after 1 s the light hardly shows (3) [E]
     # --- direction cue (bandwidth feedback), §4.2 -------------------------------------------------------------
     direction_angle_deg: float = 20.0  # shown when the trainee's motion is off the agent's by more than this... [E]
     direction_min_s: float = 0.3  # ...for longer than this (bandwidth feedback, Smit; Sigrist) [E]
