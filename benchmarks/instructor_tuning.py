@@ -31,7 +31,7 @@ from hysteroguide._io import write_json  # noqa: E402
 from hysteroguide.anatomy import AnatomyParams  # noqa: E402
 from hysteroguide.evaluation.defaults import default_policy_path  # noqa: E402
 from hysteroguide.evaluation.follower import FollowerConfig  # noqa: E402
-from hysteroguide.evaluation.instructor_study import StudyConfig, run_study  # noqa: E402
+from hysteroguide.evaluation.instructor_study import StudyConfig, StudyError, run_study  # noqa: E402
 from hysteroguide.experts.generate import default_demos_root  # noqa: E402
 from hysteroguide.instructor.config import InstructorConfig  # noqa: E402
 
@@ -93,21 +93,28 @@ def main() -> None:
     ap.add_argument("--json", type=Path, default=None)
     args = ap.parse_args()
     settings = _settings(args)
-    configs = [_configs(parameter, value) for parameter, value in settings]  # every one checked before any runs
     params = AnatomyParams()
     policy = args.policy or default_policy_path(params)
     experts = args.experts or default_demos_root(params)
     for path, name in ((policy, "--policy"), (experts, "--experts")):
         if not Path(path).exists():
             _fail(f"{name} {path} does not exist (hysteroguide instructor evaluate makes the defaults)")
+    if args.json is not None and (args.json.is_dir() or not args.json.parent.is_dir()):
+        _fail(f"--json {args.json}: must be a file in an existing folder")
     arms = tuple(a.strip() for a in args.arms.split(","))
     if "none" not in arms:
         arms = ("none", *arms)
+    studies = []  # every one built (and so checked) before any runs
+    for parameter, value in settings:
+        instructor, follower = _configs(parameter, value)
+        try:
+            studies.append(StudyConfig(n_novices=args.novices, held_out=False, arms=arms, workers=args.workers,
+                                       instructor=instructor, follower=follower))
+        except StudyError as exc:
+            _fail(f"{exc} (--novices, --arms, --workers)")
     none_rows: list[dict] = []
     table = []
-    for (parameter, value), (instructor, follower) in zip(settings, configs, strict=True):
-        config = StudyConfig(n_novices=args.novices, held_out=False, arms=arms, workers=args.workers,
-                             instructor=instructor, follower=follower)
+    for (parameter, value), config in zip(settings, studies, strict=True):
         label = f"{parameter}={value:g}"
         res = run_study(config, policy_path=policy, demos_root=experts, anatomy=params, done_rows=none_rows,
                         progress=lambda done, total, row, s=label: print(f"\r  {s}: {done}/{total}", end="",

@@ -56,11 +56,12 @@ def symbolic(lower: sp.csc_matrix) -> tuple[np.ndarray, np.ndarray]:
 
 
 @njit(cache=_CACHE)
-def _factor(col_ptr, rows, row_ptr, row_pos, a_blocks, a_diag, L, d_inv):
+def _factor(col_ptr, rows, entry_col, row_ptr, row_pos, a_blocks, a_diag, L, d_inv):
     """Left-looking block Cholesky: L (nnz, 3, 3) the blocks below the diagonal (L_ij, i > j), d_inv (n, 3, 3) the
     inverses of the diagonal blocks' lower Cholesky factors. ``a_blocks`` are A's blocks on L's pattern (zero on
-    fill), ``a_diag`` A's diagonal blocks; (row_ptr, row_pos): for row j, the positions p of the blocks L_jk
-    (rows[p] = j) in the columns k < j. Returns False when a pivot is not positive (A not positive definite)."""
+    fill), ``a_diag`` A's diagonal blocks; ``entry_col[p]`` the column of block p; (row_ptr, row_pos): for row j,
+    the positions p of the blocks L_jk (rows[p] = j) in the columns k < j. Returns False when a pivot is not
+    positive (A not positive definite)."""
     n = col_ptr.shape[0] - 1
     w = np.zeros((n, 3, 3))
     d = np.empty((3, 3))
@@ -76,7 +77,7 @@ def _factor(col_ptr, rows, row_ptr, row_pos, a_blocks, a_diag, L, d_inv):
             for r in range(3):
                 for c in range(3):
                     d[r, c] -= L[pos, r, 0] * L[pos, c, 0] + L[pos, r, 1] * L[pos, c, 1] + L[pos, r, 2] * L[pos, c, 2]
-            end = col_ptr[_column_of(col_ptr, pos) + 1]
+            end = col_ptr[entry_col[pos] + 1]
             for p in range(pos + 1, end):
                 i = rows[p]
                 for r in range(3):
@@ -113,19 +114,6 @@ def _factor(col_ptr, rows, row_ptr, row_pos, a_blocks, a_diag, L, d_inv):
                 L[p, r, 1] = w0 * i10 + w1 * i11
                 L[p, r, 2] = w0 * i20 + w1 * i21 + w2 * i22
     return True
-
-
-@njit(cache=_CACHE, inline="always")
-def _column_of(col_ptr, pos):
-    """The column holding block ``pos`` (binary search in col_ptr)."""
-    lo, hi = 0, col_ptr.shape[0] - 1
-    while hi - lo > 1:
-        mid = (lo + hi) // 2
-        if col_ptr[mid] <= pos:
-            lo = mid
-        else:
-            hi = mid
-    return lo
 
 
 @njit(cache=_CACHE)
@@ -187,13 +175,12 @@ class BlockCholesky:
         bsr.sort_indices()
         brow = np.repeat(np.arange(n), np.diff(bsr.indptr))
         bcol = bsr.indices
+        pos = None
         if like is not None and like.n == n:
-            for name in ("order", "position", "col_ptr", "rows", "row_ptr", "row_pos"):
+            for name in ("order", "position", "col_ptr", "rows", "entry_col", "row_ptr", "row_pos"):
                 setattr(self, name, getattr(like, name))
-            pos = self._positions(brow, bcol)
-            if pos is None:  # another sparsity: analyse afresh
-                like = None
-        if like is None or like.n != n:
+            pos = self._positions(brow, bcol)  # None: another sparsity, analysed afresh below
+        if pos is None:
             self._analyse(brow, bcol)
             pos = self._positions(brow, bcol)
         pi, pj = self.position[brow], self.position[bcol]
@@ -204,7 +191,8 @@ class BlockCholesky:
         a_blocks[pos] = bsr.data[pi > pj]
         self.L = np.zeros((len(self.rows), 3, 3))
         self.d_inv = np.zeros((n, 3, 3))
-        if not _factor(self.col_ptr, self.rows, self.row_ptr, self.row_pos, a_blocks, a_diag, self.L, self.d_inv):
+        if not _factor(self.col_ptr, self.rows, self.entry_col, self.row_ptr, self.row_pos, a_blocks, a_diag,
+                       self.L, self.d_inv):
             raise np.linalg.LinAlgError("BlockCholesky: the matrix is not positive definite")
         self.shape = A.shape
         self._work = np.empty((n, 3))
@@ -220,10 +208,10 @@ class BlockCholesky:
         low = pi > pj
         lower = sp.csc_matrix((np.ones(int(low.sum())), (pi[low], pj[low])), shape=(n, n))
         self.col_ptr, self.rows = symbolic(lower)
-        entry_col = np.repeat(np.arange(n), np.diff(self.col_ptr))
+        self.entry_col = np.repeat(np.arange(n, dtype=np.int64), np.diff(self.col_ptr))  # each block's column
         self.row_ptr = np.zeros(n + 1, dtype=np.int64)
         self.row_ptr[1:] = np.cumsum(np.bincount(self.rows, minlength=n))
-        self.row_pos = np.lexsort((entry_col, self.rows)).astype(np.int64)  # by row, columns ascending
+        self.row_pos = np.lexsort((self.entry_col, self.rows)).astype(np.int64)  # by row, columns ascending
 
     def _positions(self, brow: np.ndarray, bcol: np.ndarray) -> np.ndarray | None:
         """Where each block below the diagonal lies in L's pattern (None when one is not in it)."""
@@ -231,8 +219,7 @@ class BlockCholesky:
         low = pi > pj
         cols, rws = pj[low], pi[low]
         # rows are ascending within a column, so (column, row) keys are ascending over the whole pattern
-        entry_col = np.repeat(np.arange(self.n), np.diff(self.col_ptr))
-        keys = entry_col * self.n + self.rows
+        keys = self.entry_col * self.n + self.rows
         want = cols * self.n + rws
         pos = np.searchsorted(keys, want)
         if np.any(pos >= len(keys)) or np.any(keys[np.minimum(pos, len(keys) - 1)] != want):

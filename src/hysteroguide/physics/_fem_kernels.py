@@ -52,12 +52,18 @@ CONVERGED_W2 = 1e-14  # |omega|^2 of an update below which an element's rotation
 
 
 @njit(cache=_CACHE, inline="always")
+def _quat_matrix(q0, q1, q2, q3):
+    """The rotation matrix of the unit quaternion (w, x, y, z), row-major as 9 scalars."""
+    return (1 - 2 * (q2 * q2 + q3 * q3), 2 * (q1 * q2 - q0 * q3), 2 * (q1 * q3 + q0 * q2),
+            2 * (q1 * q2 + q0 * q3), 1 - 2 * (q1 * q1 + q3 * q3), 2 * (q2 * q3 - q0 * q1),
+            2 * (q1 * q3 - q0 * q2), 2 * (q2 * q3 + q0 * q1), 1 - 2 * (q1 * q1 + q2 * q2))
+
+
+@njit(cache=_CACHE, inline="always")
 def _omega(q0, q1, q2, q3, f00, f01, f02, f10, f11, f12, f20, f21, f22):
     """The rotation update of Mueller et al. (2016; robust for inverted elements) for the unit quaternion q and
     F (scalars, row-major): omega = sum_c R[:, c] x F[:, c] / |sum_c R[:, c] . F[:, c]|."""
-    r00, r01, r02 = 1 - 2 * (q2 * q2 + q3 * q3), 2 * (q1 * q2 - q0 * q3), 2 * (q1 * q3 + q0 * q2)
-    r10, r11, r12 = 2 * (q1 * q2 + q0 * q3), 1 - 2 * (q1 * q1 + q3 * q3), 2 * (q2 * q3 - q0 * q1)
-    r20, r21, r22 = 2 * (q1 * q3 - q0 * q2), 2 * (q2 * q3 + q0 * q1), 1 - 2 * (q1 * q1 + q2 * q2)
+    r00, r01, r02, r10, r11, r12, r20, r21, r22 = _quat_matrix(q0, q1, q2, q3)
     ox = (r10 * f20 - r20 * f10) + (r11 * f21 - r21 * f11) + (r12 * f22 - r22 * f12)
     oy = (r20 * f00 - r00 * f20) + (r21 * f01 - r01 * f21) + (r22 * f02 - r02 * f22)
     oz = (r00 * f10 - r10 * f00) + (r01 * f11 - r11 * f01) + (r02 * f12 - r12 * f02)
@@ -195,10 +201,7 @@ def _corotated_strain(e, H, quats, R, eps):
     R^T F - I (sum_a X_a g_a^T = I), so this is the strain of R_e^T x_e - X_e without forming it. F = I + H with
     H the gradient of the displacement x - X: an element at rest gets exactly R = I and eps = 0 (no force from
     the rounding of Ds Dm^-1), and small strains keep their digits."""
-    q0, q1, q2, q3 = quats[e, 0], quats[e, 1], quats[e, 2], quats[e, 3]
-    r00, r01, r02 = 1 - 2 * (q2 * q2 + q3 * q3), 2 * (q1 * q2 - q0 * q3), 2 * (q1 * q3 + q0 * q2)
-    r10, r11, r12 = 2 * (q1 * q2 + q0 * q3), 1 - 2 * (q1 * q1 + q3 * q3), 2 * (q2 * q3 - q0 * q1)
-    r20, r21, r22 = 2 * (q1 * q3 - q0 * q2), 2 * (q2 * q3 + q0 * q1), 1 - 2 * (q1 * q1 + q2 * q2)
+    r00, r01, r02, r10, r11, r12, r20, r21, r22 = _quat_matrix(quats[e, 0], quats[e, 1], quats[e, 2], quats[e, 3])
     h00, h01, h02 = H[0, e], H[1, e], H[2, e]
     h10, h11, h12 = H[3, e], H[4, e], H[5, e]
     h20, h21, h22 = H[6, e], H[7, e], H[8, e]
