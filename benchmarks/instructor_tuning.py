@@ -22,6 +22,7 @@ import dataclasses
 import os
 import statistics
 import sys
+from collections import Counter
 from pathlib import Path
 
 for _var in ("OMP_NUM_THREADS", "OPENBLAS_NUM_THREADS", "MKL_NUM_THREADS", "NUMBA_NUM_THREADS"):
@@ -135,6 +136,8 @@ def main() -> None:
                           "t_e_ci95": ch["execution_time_s"]["ci95"],
                           "F_max_change_pct": ch["max_force_N"]["median_pct"],
                           "light_episodes_median": statistics.median(r["light_episodes"] for r in rows),
+                          "messages_by_key": dict(sorted(sum((Counter(r["messages_by_key"]) for r in rows),
+                                                             Counter()).items())),
                           "wall_s": res["timings"]["total_s"]})
     print(f"\ntuning novices: {args.novices} (indices 0-{args.novices - 1}); policy {policy}")
     print(f"{'setting':>32} {'arm':>9} {'n':>3} {'success':>7} {'F_i vs none':>22} {'t_e vs none':>22} "

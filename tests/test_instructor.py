@@ -143,15 +143,29 @@ def test_stop_zone_fires_the_safety_message(coach, default_anatomy):
     assert g.zone == "stop" and g.message.key == "stop_withdraw" and "stop" in g.message.rule
 
 
-def test_fast_advance_with_rising_force_says_slow_down(coach, default_anatomy):
-    obs = _obs(default_anatomy, 4.0)
-    for k in range(6):  # 20 mm/s (experts: <= 5 mm/s) while the force rises
+def _fast_rising(coach, anatomy):
+    obs = _obs(anatomy, 4.0)
+    for k in range(6):  # 20 mm/s (experts: <= 5 mm/s) while the force rises, 0.1 -> 0.35 N
         o = obs.copy()
         o[9] = 0.1 + 0.05 * k
         g = coach.step(o, {"time_s": k * DT}, np.array([0.7, 0, 0, 0, 0]))
         obs = _advance(obs, 20.0 * DT)
+    return g
+
+
+def test_fast_advance_with_rising_force_says_slow_down(coach, default_anatomy):
+    g = _fast_rising(coach, default_anatomy)
     assert g.message is not None and g.message.key == "slow_down" and "mm/s" in g.message.rule
     assert g.score_cause == "speed_mm_s"
+
+
+def test_slow_down_waits_for_the_force_floor_when_one_is_set(default_anatomy):
+    quiet = Instructor(forward_policy, _cohort(default_anatomy), InstructorConfig(slow_min_force_n=0.5))
+    g = _fast_rising(quiet, default_anatomy)  # the same fast advance, below 0.5 N throughout
+    assert g.message is None and g.score_cause == "speed_mm_s"  # the score still names the speed
+    fires = Instructor(forward_policy, _cohort(default_anatomy), InstructorConfig(slow_min_force_n=0.3))
+    g = _fast_rising(fires, default_anatomy)  # 0.35 N at the last step
+    assert g.message is not None and g.message.key == "slow_down"
 
 
 def test_reaching_the_internal_os_without_a_pause(coach, default_anatomy):

@@ -165,20 +165,44 @@ def test_oracle_with_gain_1_and_no_latency_is_the_agents_passage(small_params, s
 
 
 def test_sham_cues_carry_no_information_about_the_state(small_anatomy):
-    """The sham light is the paired no-cue trial's zone sequence shuffled in blocks, and its arrows come from the
-    follower's generator alone: two followers on different novices show the same sham stream."""
-    zones = tuple(["green"] * 60 + ["amber"] * 30 + ["red"] * 10 + ["green"] * 50)
-    source = SilentRecord(zones, (1.0, 2.5, 4.0), len(zones) / 30)
+    """The sham is yoked to the paired no-cue trial: its light episodes whole, in another order, and its arrows
+    the recorded ones at random times -- drawn from the follower's generator alone, so two followers on different
+    novices show the same sham stream."""
+    zones = tuple(["green"] * 60 + ["amber"] * 30 + ["red"] * 10 + ["green"] * 50 + ["amber"] * 20 + ["green"] * 5)
+    vectors = ((0.0, 0.0, 1.0), (0.6, 0.0, 0.8), (0.0, -0.6, 0.8))
+    source = SilentRecord(zones, (1.0, 2.5, 4.0), len(zones) / 30, vectors)
     a = CueFollower(_novice(small_anatomy, "pusher", 1), "sham", np.random.default_rng(7), sham_source=source,
                     instructor=_dummy_instructor(small_anatomy))
     b = CueFollower(_novice(small_anatomy, "shaky", 2), "sham", np.random.default_rng(7), sham_source=source,
                     instructor=_dummy_instructor(small_anatomy))
-    assert sorted(a._sham["zones"]) == sorted(zones)  # the same zones, in another order
-    assert a._sham["zones"] != list(zones)
+    sham = a._sham["zones"]
+    assert sorted(sham) == sorted(zones) and sham != list(zones)  # the same zones, in another order
+    text = "".join(z[0] for z in sham)  # g / a / r
+    assert "a" * 30 + "r" * 10 in text and "a" * 20 in text  # each light episode whole
+    assert text.count("ga") + text.startswith("a") <= 2  # no more onsets of light than the pair had
     assert a._sham == b._sham
     assert a._sham["rate_hz"] == pytest.approx(3 / source.duration_s)
-    assert [a.sham_zone(k) for k in range(len(zones))] == a._sham["zones"]
+    assert sorted(a._sham["arrows"]) == sorted(vectors)  # the pair's own arrows, in a random order
+    assert [a.sham_zone(k) for k in range(len(zones))] == sham
     assert {a.sham_zone(len(zones) + k) for k in range(200)} == {"green"}  # used up: no more light, not a cycle
+    with pytest.raises(ValueError, match="arrow vectors"):
+        CueFollower(_novice(small_anatomy), "sham", np.random.default_rng(0), instructor=_dummy_instructor(
+            small_anatomy), sham_source=SilentRecord(zones, (1.0,), 5.0))
+
+
+def test_light_episodes_are_shuffled_whole():
+    from hysteroguide.evaluation.follower import shuffle_light_episodes
+
+    rng = np.random.default_rng(0)
+    for zones in (["amber", "red", "green", "green", "amber"], ["green"] * 4, ["stop"] * 3, []):
+        out = shuffle_light_episodes(zones, rng)
+        assert sorted(out) == sorted(zones)
+    for seed in range(20):
+        zones = list(np.random.default_rng(seed).choice(["green", "green", "green", "amber", "red"], size=200))
+        out = shuffle_light_episodes(zones, np.random.default_rng(seed))
+        onsets = sum(1 for i, z in enumerate(out) if z != "green" and (i == 0 or out[i - 1] == "green"))
+        before = sum(1 for i, z in enumerate(zones) if z != "green" and (i == 0 or zones[i - 1] == "green"))
+        assert sorted(out) == sorted(zones) and onsets <= before
 
 
 def _dummy_instructor(anatomy):

@@ -18,7 +18,8 @@ from typer.testing import CliRunner
 from hysteroguide.cli import app
 from hysteroguide.experiments import ray_available
 from hysteroguide.experiments.spec import TRIAL_METRICS, SweepError, parse_sweep
-from hysteroguide.experiments.sweep import iqm, point_summary
+from hysteroguide.experiments.stats import iqm
+from hysteroguide.experiments.sweep import point_summary
 from hysteroguide.experiments.trial import read_final, run_trial
 
 runner = CliRunner()

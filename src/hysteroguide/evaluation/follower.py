@@ -42,9 +42,21 @@ the env action's translation increments.
 
 **Sham and oracle** (§4.6 arms E and F):
 
-- ``sham``: arrows at random times (a Poisson process at the rate of the real arrow episodes of the paired
-  no-cue trial) pointing in random directions (uniform on the sphere in the scope frame), and the force light
-  replaying the paired no-cue trial's zone sequence shuffled in 1 s blocks, green after it ends; no messages.
+- ``sham``: a *yoked* negative control -- the cues a silent instructor computed during the paired no-cue trial,
+  shown at times that carry no information:
+  - arrows at random times (a Poisson process at the rate of the paired trial's arrow episodes), each showing one
+    of that trial's arrows (its scope-frame vector; the recorded arrows in a random order, cycled if the process
+    draws more);
+  - the force light replaying the paired trial's light *episodes* (each maximal run of non-green zones, kept
+    whole) in a random order, separated by its green gaps in a random order; green after it ends;
+  - no messages.
+
+  It replaced (2026-12-24) arrows uniform on the sphere and a light shuffled in 1 s blocks. Half of those arrows
+  pointed backwards, which no instructor arrow does, so a trainee could tell them from real ones. The blocks cut
+  the paired trial's light episodes into pieces, and each piece was a new onset. In the default study that sham
+  showed 7-63 light episodes a trial, against 2-13 for the full instructor on the same novices
+  (``docs/instructor-study/``). A negative control should hold everything but the information: the same
+  arrows, the same light episodes and the same time in each zone, only not when they apply.
 - ``oracle``: no cue episodes: every step the agent's deterministic action on the observation one latency ago
   (one lognormal draw per trial) blended with the novice's, a = (1−g)·a_novice + g·a_agent (all five
   components). Compliance does not apply (it is the upper bound of following). With g = 1 and zero latency it is
@@ -71,11 +83,12 @@ from ..instructor.cues import scope_frame
 
 ARMS = ("none", "direction", "force", "full", "sham", "oracle")
 INPUTS = ("gamepad", "keyboard")
+SHAM_DESIGN = "yoked"  # the sham's design (see the module doc): part of a study's identity, so --resume refuses
+# a study whose sham was another (the uniform-arrow, block-shuffled sham before 2026-12-24)
 ARM_CUES = {  # what the follower may see in each arm: (arrow, light, messages)
     "none": (False, False, False), "direction": (True, False, False), "force": (False, True, False),
     "full": (True, True, True), "sham": (True, True, False), "oracle": (False, False, False),
 }
-SHAM_BLOCK_S = 1.0  # the sham light replays the no-cue trial's zones shuffled in blocks of this length [E]
 
 
 @dataclass(frozen=True)
@@ -122,11 +135,43 @@ class FollowerConfig:
 
 @dataclass(frozen=True)
 class SilentRecord:
-    """What a silent instructor saw during a no-cue trial: its zone each step, and the arrow episodes."""
+    """What a silent instructor saw during a no-cue trial: its zone each step, and the arrow episodes (onset, and
+    the arrow's scope-frame vector at onset)."""
 
     zones: tuple[str, ...]
     arrow_onsets_s: tuple[float, ...]
     duration_s: float
+    arrow_vectors: tuple[tuple[float, float, float], ...] = ()
+
+    def __post_init__(self) -> None:
+        if self.arrow_vectors and len(self.arrow_vectors) != len(self.arrow_onsets_s):
+            raise ValueError(f"SilentRecord: {len(self.arrow_vectors)} arrow vectors for "
+                             f"{len(self.arrow_onsets_s)} onsets")
+
+
+def shuffle_light_episodes(zones: Sequence[str], rng: np.random.Generator) -> list[str]:
+    """The zone sequence with its light episodes (maximal runs of non-green zones, each kept whole) in a random
+    order, and its green gaps (the leading and trailing ones included, empty ones too) in another: the same time
+    in each zone, the same episodes, no more onsets of light (two episodes may meet where an empty gap falls
+    between them, and merge)."""
+    gaps: list[list[str]] = []
+    episodes: list[list[str]] = []
+    run: list[str] = []
+    green = True
+    for z in zones:
+        if (z == "green") != green:
+            (gaps if green else episodes).append(run)
+            run, green = [], z == "green"
+        run.append(z)
+    (gaps if green else episodes).append(run)
+    if not green:
+        gaps.append([])
+    gaps = [gaps[i] for i in rng.permutation(len(gaps))]
+    episodes = [episodes[i] for i in rng.permutation(len(episodes))]
+    out = list(gaps[0])
+    for ep, gap in zip(episodes, gaps[1:], strict=True):
+        out += ep + gap
+    return out
 
 
 @dataclass
@@ -185,6 +230,7 @@ class CueFollower:
         self.zones: list[str] = []
         self._gate_was_off = True
         self.arrow_onsets: list[float] = []
+        self.arrow_vectors: list[tuple[float, float, float]] = []
         self._sham: dict[str, Any] | None = None
         if arm == "sham":
             self._sham = self._sham_plan(sham_source)
@@ -208,21 +254,20 @@ class CueFollower:
         return bool(self.rng.random() < p)
 
     def _sham_plan(self, source: SilentRecord) -> dict[str, Any]:
-        dt = self.dt
-        zones = list(source.zones) or ["green"]
-        block = max(1, round(SHAM_BLOCK_S / dt))
-        blocks = [zones[i:i + block] for i in range(0, len(zones), block)]
-        order = self.rng.permutation(len(blocks))
-        shuffled = [z for i in order for z in blocks[i]]
+        if source.arrow_onsets_s and not source.arrow_vectors:
+            raise ValueError("the sham arm needs the paired trial's arrow vectors (SilentRecord.arrow_vectors)")
+        zones = shuffle_light_episodes(source.zones, self.rng)
         rate = len(source.arrow_onsets_s) / source.duration_s if source.duration_s > 0 else 0.0
-        return {"zones": shuffled, "rate_hz": rate, "next_arrow_s": self._next_poisson(0.0, rate)}
+        arrows = [tuple(source.arrow_vectors[i]) for i in self.rng.permutation(len(source.arrow_vectors))]
+        return {"zones": zones, "rate_hz": rate, "next_arrow_s": self._next_poisson(0.0, rate), "arrows": arrows,
+                "shown": 0}
 
     def sham_zone(self, step: int) -> str:
-        """The sham light at control step ``step``: the paired no-cue trial's zones, shuffled in blocks, then green
-        once they are used up. (It cycled them before 2026-12-18: a sham trial longer than its no-cue pair then saw
-        the amber episodes again and again, each lowering the follower's push, and both sham novices of the
-        two-novice run hit the 300 s limit, docs/instructor-study/README.md; a negative control must not show more
-        light than its pair held.)"""
+        """The sham light at control step ``step``: the paired no-cue trial's zones, its light episodes shuffled,
+        then green once they are used up. (It cycled them before 2026-12-18: a sham trial longer than its no-cue
+        pair then saw the amber episodes again and again, each lowering the follower's push, and both sham
+        novices of the two-novice run hit the 300 s limit, docs/instructor-study/README.md; a negative control
+        must not show more light than its pair held.)"""
         zs = self._sham["zones"]
         return zs[step] if 0 <= step < len(zs) else "green"
 
@@ -291,6 +336,7 @@ class CueFollower:
         self.zones.append(g.zone)
         if g.direction.shown and self._gate_was_off:  # an arrow episode: the bandwidth gate opened
             self.arrow_onsets.append(g.time_s)
+            self.arrow_vectors.append(tuple(float(v) for v in g.direction.vector_scope))
         self._gate_was_off = not g.direction.shown
 
     # --- what the novice sees, and the reactions it schedules -------------------------------------------------
@@ -314,8 +360,9 @@ class CueFollower:
             vec = None
             if self._sham is not None:
                 if t >= self._sham["next_arrow_s"]:
-                    v = self.rng.standard_normal(3)
-                    vec = v / np.linalg.norm(v)
+                    arrows = self._sham["arrows"]
+                    vec = np.asarray(arrows[self._sham["shown"] % len(arrows)], dtype=float)
+                    self._sham["shown"] += 1
                     self._sham["next_arrow_s"] = self._next_poisson(t, self._sham["rate_hz"])
             elif g.show_direction and g.direction.shown:
                 vec = np.asarray(g.direction.vector_scope, dtype=float)
@@ -385,7 +432,8 @@ class CueFollower:
         self.set_point_lowered_n -= by_n
 
     def silent_record(self) -> SilentRecord:
-        return SilentRecord(tuple(self.zones), tuple(self.arrow_onsets), len(self.zones) * self.dt)
+        return SilentRecord(tuple(self.zones), tuple(self.arrow_onsets), len(self.zones) * self.dt,
+                            tuple(self.arrow_vectors))
 
 
 def latency_stats(latencies: Sequence[float]) -> dict[str, float]:
@@ -395,4 +443,5 @@ def latency_stats(latencies: Sequence[float]) -> dict[str, float]:
             "p95_s": float(np.percentile(x, 95)), "n": len(x)}
 
 
-__all__ = ["ARMS", "ARM_CUES", "CueFollower", "FollowerConfig", "SilentRecord", "latency_stats"]
+__all__ = ["ARMS", "ARM_CUES", "SHAM_DESIGN", "CueFollower", "FollowerConfig", "SilentRecord", "latency_stats",
+           "shuffle_light_episodes"]

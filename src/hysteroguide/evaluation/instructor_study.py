@@ -29,6 +29,7 @@ from __future__ import annotations
 import dataclasses
 import os
 import time
+from collections import Counter
 from collections.abc import Callable, Sequence
 from concurrent.futures import ProcessPoolExecutor
 from dataclasses import dataclass, field
@@ -42,7 +43,7 @@ from ..experts.novice import NOVICE_TRIAL_LIMIT_S
 from ..experts.trials import Mapper
 from ..instructor.config import InstructorConfig
 from ..metrics import PAPER_METRICS, attempt_metrics
-from .follower import ARMS, CueFollower, FollowerConfig
+from .follower import ARMS, SHAM_DESIGN, CueFollower, FollowerConfig
 from .instructor_stats import BOOTSTRAP_RESAMPLES, finite_median, goals, summarise
 
 DEFAULT_NOVICES = 20  # the default study (hysteroguide instructor evaluate with no options)
@@ -160,7 +161,8 @@ def _attempt_row(traj, follower: CueFollower, arm: str) -> dict[str, Any]:
             "time_above_3n_s": float(np.sum(f > STOP_FORCE_N) * dt), "duration_s": duration,
             "idle_time_s": m.idle_time_s, "path_length_mm": m.path_length_mm,
             "cue_episodes": len(events), "complied": int(sum(e["complied"] for e in events)),
-            "messages": len(messages), "arrow_episodes": sum(e["kind"] == "arrow" for e in events),
+            "messages": len(messages), "messages_by_key": dict(sorted(Counter(e["kind"] for e in messages).items())),
+            "arrow_episodes": sum(e["kind"] == "arrow" for e in events),
             "light_episodes": sum(e["kind"] == "light" for e in events)}
 
 
@@ -323,7 +325,7 @@ def study_identity(config: StudyConfig, policy_path: str | Path, demos_root: str
     policy = str(policy_path)
     digest = hashlib.sha256(Path(policy).read_bytes()).hexdigest() if Path(policy).is_file() else None
     return {"config": cfg, "policy": policy, "policy_sha256": digest, "experts": str(Path(demos_root).resolve()),
-            "anatomy": anatomy.to_dict()}
+            "anatomy": anatomy.to_dict(), "sham_design": SHAM_DESIGN}
 
 
 def read_attempts(path: str | Path, *, repair: bool = False) -> list[dict[str, Any]]:

@@ -28,7 +28,7 @@ from typing import Any
 
 import numpy as np
 
-from .sweep import iqm, seed_stats
+from .stats import iqm, seed_stats
 
 SB3 = "sb3"
 WINDOW = 20  # training-success window of the stability goal (issue 13: every 20-episode window from 20 on)

@@ -16,6 +16,7 @@ import numpy as np  # noqa: E402
 
 from .._io import write_with  # noqa: E402
 from .spec import SweepSpec  # noqa: E402
+from .stats import seed_stats  # noqa: E402
 
 LABELS = {"eval/success_rate": "success rate", "eval/mean_return": "mean return",
           "eval/max_force_N": "F_max (N)", "eval/integral_force_Ns": "F_i (N·s)",
@@ -25,13 +26,15 @@ SHOWN = ("eval/success_rate", "eval/integral_force_Ns", "eval/execution_time_s")
 
 def sensitivity(spec: SweepSpec, rows: list[dict[str, Any]], path: str | Path) -> Path:
     """One column per swept parameter, one row per metric (the ranked one, then success, F_i and t_e); in a
-    one-at-a-time sweep each column shows the points where only its parameter moved (and the base point)."""
+    one-at-a-time sweep each column shows the points where only its parameter moved (and the base point). Seeds
+    are points, the median over seeds a line, the bootstrap 95 % band of the mean shaded."""
     metrics = list(dict.fromkeys([spec.metric, *SHOWN]))
     params = list(spec.parameters)
     done = [r for r in rows if r["status"] == "finished"]
     fig, axes = plt.subplots(len(metrics), len(params), figsize=(3.2 * len(params) + 0.6, 2.4 * len(metrics)),
                              squeeze=False, sharex="col")
     base = spec.baseline() if spec.search == "one-at-a-time" else None
+    rng = np.random.default_rng(0)
     for j, p in enumerate(params):
         mine = done if base is None else [r for r in done if all(r["config"][q] == base[q] for q in params if q != p)]
         values = np.array([float(r["config"][p]) for r in mine])
@@ -41,8 +44,11 @@ def sensitivity(spec: SweepSpec, rows: list[dict[str, Any]], path: str | Path) -
             y = np.array([np.nan if r["metrics"].get(m) is None else r["metrics"][m] for r in mine], dtype=float)
             ax.plot(values, y, "o", color="#4a6fa5", alpha=0.55, ms=4, label="one seed")
             xs = np.unique(values)
-            if len(xs) <= 12:  # grid-like: the median at each value
+            if len(xs) <= 12:  # grid-like: the median at each value, the bootstrap band of the mean
                 med = [np.nanmedian(y[values == x]) if np.isfinite(y[values == x]).any() else np.nan for x in xs]
+                band = [_band(y[values == x], rng) for x in xs]
+                ax.fill_between(xs, [b[0] for b in band], [b[1] for b in band], color="#7a1f2b", alpha=0.13,
+                                lw=0, label="mean: bootstrap 95 % band")
                 ax.plot(xs, med, "-", color="#7a1f2b", lw=1.6, label="median over seeds")
             if log:
                 ax.set_xscale("log")
@@ -57,6 +63,14 @@ def sensitivity(spec: SweepSpec, rows: list[dict[str, Any]], path: str | Path) -
                  f"{n_done} of {len(rows)} trials finished", fontsize=9)
     fig.tight_layout()
     return _save(fig, path)
+
+
+def _band(y: np.ndarray, rng: np.random.Generator) -> tuple[float, float]:
+    y = y[np.isfinite(y)]
+    if not len(y):
+        return np.nan, np.nan
+    s = seed_stats(y, rng)
+    return s["ci95_low"], s["ci95_high"]
 
 
 def heatmap(spec: SweepSpec, rows: list[dict[str, Any]], path: str | Path) -> Path:

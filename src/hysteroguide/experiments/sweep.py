@@ -9,8 +9,11 @@ itself (:mod:`.trial`: ``trial.json``, ``final.json`` and the training run folde
 - ``sweep.json``  every trial (``config``, ``seed``, ``status``, its final metrics), the per-point summary (median,
   mean, bootstrap 95 % CI and interquartile mean over seeds) and the best point;
 - ``sweep.csv``   one row per trial;
-- ``sensitivity.png`` (each metric against each swept parameter: seeds as points, medians as lines) and, with
-  two grid parameters, ``heatmap.png``.
+- ``sensitivity.png`` (each metric against each swept parameter: seeds as points, medians as lines, the bootstrap
+  95 % band of the mean shaded) and, with two grid parameters, ``heatmap.png``;
+- in a one-at-a-time sweep, ``sweep.json``'s ``sensitivity`` (:func:`.stats.one_at_a_time`: which parameter
+  changes which metric, with permutation tests and confidence intervals) and the same as a table,
+  ``sensitivity.md``.
 
 A sweep is finished when every trial has its ``final.json`` -- not when Tune returns: an interrupted ``fit()``
 returns normally (stack-notes.md). On a cluster, ``DIR`` must be on a file system every node sees (NFS), as Ray
@@ -35,9 +38,10 @@ import numpy as np
 from .._io import write_json, write_text
 from . import _ray
 from .spec import TRIAL_METRICS, SweepError, SweepSpec, TrialSpec
+from .stats import one_at_a_time, seed_stats, sensitivity_table
 from .trial import read_final, run_trial
 
-SWEEP_FILE, SWEEP_JSON, SWEEP_CSV = "sweep.toml", "sweep.json", "sweep.csv"
+SWEEP_FILE, SWEEP_JSON, SWEEP_CSV, SENSITIVITY_MD = "sweep.toml", "sweep.json", "sweep.csv", "sensitivity.md"
 SWEEP_FORMAT = 1
 STATUSES = ("finished", "error", "unfinished")
 
@@ -285,23 +289,6 @@ def point_summary(spec: SweepSpec, rows: list[dict[str, Any]], seed: int = 0) ->
     return out
 
 
-def seed_stats(x: np.ndarray, rng: np.random.Generator) -> dict[str, float]:
-    """Median, mean, interquartile mean and a bootstrap 95 % CI of the mean (2000 resamples) of values over seeds."""
-    boot = rng.choice(x, size=(2000, len(x)), replace=True).mean(axis=1)
-    lo, hi = np.percentile(boot, [2.5, 97.5])
-    return {"median": float(np.median(x)), "mean": float(np.mean(x)), "iqm": iqm(x), "ci95_low": float(lo),
-            "ci95_high": float(hi), "n": int(len(x))}
-
-
-def iqm(x: np.ndarray) -> float:
-    """Interquartile mean: the mean of the middle 50 % (rliable; Agarwal et al. 2021), by sorted-rank trimming
-    of a quarter at each end (the plain mean below 4 values)."""
-    x = np.sort(np.asarray(x, dtype=float))
-    n = len(x)
-    k = n // 4
-    return float(np.mean(x[k:n - k])) if n >= 4 else float(np.mean(x))
-
-
 def write_results(spec: SweepSpec, out: Path, trials: list[TrialSpec], *, wall_s: float,
                   ray: dict[str, Any]) -> SweepResult:
     rows = trial_rows(out, trials)
@@ -317,15 +304,30 @@ def write_results(spec: SweepSpec, out: Path, trials: list[TrialSpec], *, wall_s
                "metric": spec.metric, "mode": spec.mode, "n_trials": n_trials, "n_finished": n_finished,
                "complete": n_finished == n_trials, "wall_s": wall_s, "ray": ray,
                "trials": rows, "points": points, "best": best}
+    from .plots import LABELS, SHOWN, heatmap, sensitivity
+
+    if spec.search == "one-at-a-time" and spec.parameters:
+        summary["sensitivity"] = one_at_a_time(spec.baseline(), list(spec.parameters), rows,
+                                               list(dict.fromkeys([spec.metric, *SHOWN])))
     write_json(out / SWEEP_JSON, summary)
     write_text(out / SWEEP_CSV, _csv(spec, rows))
-    from .plots import heatmap, sensitivity
+    if "sensitivity" in summary:
+        write_text(out / SENSITIVITY_MD, _sensitivity_md(spec, summary, LABELS))
 
     if any(r["status"] == "finished" for r in rows) and spec.parameters:
         sensitivity(spec, rows, out / "sensitivity.png")
         if len(spec.grid_axes) == 2 and not spec.ranges and spec.search == "grid":
             heatmap(spec, rows, out / "heatmap.png")
     return SweepResult(out, rows, summary, wall_s)
+
+
+def _sensitivity_md(spec: SweepSpec, summary: dict[str, Any], labels: dict[str, str]) -> str:
+    s = summary["sensitivity"]
+    return (f"# Sensitivity: {spec.preset} preset, {spec.episodes} episodes per trial, seeds {list(spec.seeds)}\n\n"
+            f"{summary['n_finished']} of {summary['n_trials']} trials finished. One parameter moved at a time, the "
+            f"others at the base point. Per value: the mean over seeds of each trial's evaluation "
+            f"({spec.eval_episodes} deterministic episodes). Test: {s['method']}; family-wise α = {s['alpha']}.\n\n"
+            + sensitivity_table(s, labels))
 
 
 def _csv(spec: SweepSpec, rows: list[dict[str, Any]]) -> str:

@@ -136,10 +136,11 @@ class Instructor:
             fired.append(("ease_off", f"|F| = {f['force_n']:.1f} N entered red (>= {c.amber_max_n:g} N)"))
         p_fast = ref.quantile("speed_mm_s", depth, c.slow_speed_percentile)
         near_os = abs(depth - self.internal_os_mm) <= c.os_window_mm
-        if f["speed_mm_s"] > p_fast and f["force_rate_n_s"] > 0:
+        pressing = f["force_n"] >= c.slow_min_force_n
+        if f["speed_mm_s"] > p_fast and f["force_rate_n_s"] > 0 and pressing:
             fired.append(("slow_down", f"tip speed {f['speed_mm_s']:.1f} mm/s > experts' P{c.slow_speed_percentile:g} "
                                        f"{p_fast:.1f} mm/s here while the force rises"))
-        elif near_os:
+        elif near_os and pressing:
             p_os = ref.quantile("speed_mm_s", depth, c.slow_os_percentile)
             if f["speed_mm_s"] > p_os:
                 fired.append(("slow_down", f"tip speed {f['speed_mm_s']:.1f} mm/s > experts' "
