@@ -5,6 +5,7 @@ from __future__ import annotations
 
 import json
 import os
+import shutil
 import signal
 import subprocess
 import sys
@@ -240,10 +241,27 @@ def test_an_interrupted_sweep_resumes_with_the_same_results(local_ray, small_dem
     first = (out / "p000-s0" / "final.json").stat().st_mtime_ns
     unfinished = [t for t in ("p000-s1", "p001-s0", "p001-s1") if read_final(out / t) is None]
     assert unfinished, "the interrupt came too late to test a resume"
+    carried = tmp_path / "carried"  # the sweep without Ray Tune's files: carried to another machine, say
+    carried.mkdir()
+    shutil.copy(out / "sweep.toml", carried)
+    for trial in ("p000-s0", "p000-s1", "p001-s0", "p001-s1"):
+        if (out / trial / "trial.json").is_file():
+            (carried / trial).mkdir()
+            shutil.copy(out / trial / "trial.json", carried / trial)
+            if (out / trial / "final.json").is_file():
+                shutil.copy(out / trial / "final.json", carried / trial)
+                shutil.copytree(out / trial / "run", carried / trial / "run")
     res = runner.invoke(app, ["sweep", "--config", str(cfg), "--out", str(out), "--resume"])
     assert res.exit_code == 0, res.output
     data = json.loads((out / "sweep.json").read_text())
     assert data["complete"] and (out / "p000-s0" / "final.json").stat().st_mtime_ns == first
+    res = runner.invoke(app, ["sweep", "--config", str(cfg), "--out", str(carried), "--resume"])
+    assert res.exit_code == 0, res.output  # no Tune state: a new Tune run over the trials without final.json
+    again = json.loads((carried / "sweep.json").read_text())
+    assert again["complete"] and [t["metrics"] for t in again["trials"]] == [t["metrics"] for t in data["trials"]]
+    assert (carried / "p000-s0" / "final.json").read_text() == (out / "p000-s0" / "final.json").read_text()
+    res = runner.invoke(app, ["sweep", "--config", str(cfg), "--out", str(carried), "--resume"])
+    assert res.exit_code == 0 and json.loads((carried / "sweep.json").read_text())["trials"] == again["trials"]
     spec = parse_sweep(_toml(cfg), source=str(cfg))
     for trial, row in zip(spec.trials(), data["trials"], strict=True):
         if trial.id in unfinished[:1]:  # one interrupted trial, rerun here one by one
@@ -315,3 +333,32 @@ def test_a_relative_demos_path_is_taken_from_the_sweep_files_folder(tmp_path, mo
     path.write_text('demos = "nowhere"\n')
     with pytest.raises(SweepError, match="nowhere"):
         load_sweep(path)
+
+
+def test_summarise_only_rewrites_the_results_of_the_finished_trials_and_runs_nothing(tmp_path):
+    """--resume --summarise-only on a sweep folder: the finished trials' final.json (made up here) are gathered,
+    the unfinished ones reported as such, no Ray starts; without --resume it is refused (exit 2)."""
+    cfg = tmp_path / "s.toml"
+    cfg.write_text('preset = "fast"\nepisodes = 2\nseeds = [0, 1]\nsearch = "one-at-a-time"\n'
+                   '[parameters]\n"reward.force" = [1.0, 2.0, 4.0]\n')
+    out = tmp_path / "sweep"
+    out.mkdir()
+    (out / "sweep.toml").write_text(cfg.read_text())
+    spec = parse_sweep(_toml(cfg), source=str(cfg))
+    finished = spec.trials()[:4]  # the base point (force 2) and force 1, both seeds
+    for t in finished:
+        (out / t.id).mkdir()
+        metrics = {m: 1.0 for m in TRIAL_METRICS} | {"eval/integral_force_Ns": 10.0 / t.values["reward.force"]}
+        (out / t.id / "final.json").write_text(json.dumps({"id": t.id, "metrics": metrics, "episodes": 2}))
+    res = runner.invoke(app, ["sweep", "--config", str(cfg), "--out", str(out), "--summarise-only"])
+    assert res.exit_code == 2 and "--summarise-only needs --resume" in res.output
+    res = runner.invoke(app, ["sweep", "--config", str(cfg), "--out", str(out), "--resume", "--summarise-only"])
+    assert res.exit_code == 0, res.output
+    data = json.loads((out / "sweep.json").read_text())
+    assert data["n_finished"] == 4 and data["n_trials"] == 6 and not data["complete"]
+    assert [t["status"] for t in data["trials"]] == ["finished"] * 4 + ["unfinished"] * 2
+    cell = data["sensitivity"]["parameters"]["reward.force"]["eval/integral_force_Ns"]
+    assert [e["value"] for e in cell["per_value"]] == [1.0, 2.0, 4.0] and cell["per_value"][2]["n"] == 0
+    assert cell["largest_move"]["diff"] == pytest.approx(10.0 - 5.0)
+    assert (out / "sensitivity.md").read_text().count("| reward.force |") == 3  # success (ranked), F_i, t_e
+    assert not (out / "tuner.pkl").exists()  # nothing ran

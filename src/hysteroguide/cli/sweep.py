@@ -24,6 +24,9 @@ def sweep(
     smoke_test: Annotated[bool, typer.Option("--smoke-test", help="Every point at a token budget (first seed, one "
                                                                   "1 s episode): does the file run end to end?")]
     = False,
+    summarise_only: Annotated[bool, typer.Option("--summarise-only", help="With --resume: run nothing; rewrite "
+                                                                          "the results of the finished trials.")]
+    = False,
 ) -> None:
     """Run a sweep: every point of the sweep file × every seed, each an ordinary training run, on Ray Tune.
 
@@ -34,6 +37,8 @@ def sweep(
 
     if max_concurrent is not None and max_concurrent < 1:
         fail(f"--max-concurrent {max_concurrent} must be >= 1")
+    if summarise_only and not resume:
+        fail("--summarise-only needs --resume (the results of a sweep already in --out)")
     try:
         spec = load_sweep(config)
         spec_text = config.read_text()
@@ -45,6 +50,14 @@ def sweep(
         check_out(out.resolve(), spec_text, resume)
     except SweepError as exc:
         fail(str(exc))
+    if summarise_only:
+        from ..experiments.sweep import summarise_sweep
+
+        result = summarise_sweep(spec, spec_text, out)
+        _print_points(result.summary)
+        console.print(f"{result.n_finished} of {len(result.trials)} trials finished (nothing run); wrote "
+                      f"{result.out}/sweep.json, sweep.csv" + (", sensitivity.png" if result.n_finished else ""))
+        return
     if not ray_available():
         fail(f"sweeps run on Ray, which is not installed: {INSTALL_HINT}")
     from ..experiments.sweep import run_sweep

@@ -113,6 +113,14 @@ def report(metrics: dict[str, Any]) -> None:
     tune.report(metrics)
 
 
+def can_restore(experiment_dir: str) -> bool:
+    """Whether ``experiment_dir`` holds a Ray Tune experiment's state (what ``Tuner.restore`` needs)."""
+    ray_module()
+    from ray import tune
+
+    return bool(tune.Tuner.can_restore(experiment_dir))
+
+
 def run_tune(fn: Callable[[dict[str, Any]], None], configs: list[dict[str, Any]], *, experiment_dir: str,
              dirname: Callable[[dict[str, Any]], str], max_concurrent: int | None, resume: bool) -> None:
     """Run ``fn(config)`` for every config as Ray Tune trials (one CPU each) in ``experiment_dir``; with

@@ -137,18 +137,18 @@ def one_at_a_time(baseline: dict[str, Any], parameters: Sequence[str], rows: lis
     out of that trial's tests, and reported in ``n_undefined``.
     """
     rng = np.random.default_rng(seed)
-    done = [r for r in rows if r["status"] == "finished"]
     out: dict[str, Any] = {}
     cells: list[tuple[str, str]] = []
     for p in parameters:
-        mine = [r for r in done if all(r["config"][q] == baseline[q] for q in parameters if q != p)]
+        matching = [r for r in rows if all(r["config"][q] == baseline[q] for q in parameters if q != p)]
+        mine = [r for r in matching if r["status"] == "finished"]
+        values = sorted({float(r["config"][p]) for r in matching})  # unfinished ones too (n = 0)
         out[p] = {}
         for m in metrics:
             pairs = [(float(r["config"][p]), r["metrics"].get(m)) for r in mine]
             defined = [(x, float(y)) for x, y in pairs if y is not None and math.isfinite(y)]
             xs = np.array([x for x, _ in defined])
             ys = np.array([y for _, y in defined])
-            values = sorted({x for x, _ in pairs})
             per_value = []
             for v in values:
                 y = ys[xs == v]

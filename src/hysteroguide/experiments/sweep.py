@@ -16,8 +16,11 @@ itself (:mod:`.trial`: ``trial.json``, ``final.json`` and the training run folde
   ``sensitivity.md``.
 
 A sweep is finished when every trial has its ``final.json`` -- not when Tune returns: an interrupted ``fit()``
-returns normally (stack-notes.md). On a cluster, ``DIR`` must be on a file system every node sees (NFS), as Ray
-Tune requires of a local ``storage_path`` across nodes.
+returns normally (stack-notes.md). ``--resume`` restores Tune's experiment when its state is in ``DIR``; a folder
+that holds only the trials' own files (Tune's state left behind, say, on another machine) resumes too: a new
+Tune run over the trials without a ``final.json``. So a sweep can be carried between machines or sessions as its
+``sweep.toml`` and its finished trials' folders. On a cluster, ``DIR`` must be on a file system every node sees
+(NFS), as Ray Tune requires of a local ``storage_path`` across nodes.
 """
 
 from __future__ import annotations
@@ -186,6 +189,10 @@ def run_sweep(spec: SweepSpec, spec_text: str, out: str | Path, *, address: str 
     if not resume:
         write_text(out / SWEEP_FILE, spec_text)
     t0 = time.perf_counter()
+    pending = [t for t in trials if read_final(out / t.id) is None]
+    if not optuna and not pending:  # every trial has its final.json (a finished sweep resumed): results only
+        return write_results(spec, out, trials, wall_s=0.0, ray={"address": None, "cpus": 0,
+                                                                 "max_concurrent": max_concurrent})
     with _ray.connect(address) as connection:
         watcher = _Watcher(out, spec, trials, progress)
         watcher.start()
@@ -198,9 +205,12 @@ def run_sweep(spec: SweepSpec, spec_text: str, out: str | Path, *, address: str 
                                      samples=spec.samples, seed=spec.sampler_seed, max_concurrent=max_concurrent,
                                      resume=resume)
             else:
-                configs = [{**t.as_dict(), "root": str(out)} for t in trials]
+                # Tune's own state when it is there (Tuner.restore); without it (the folder was copied without
+                # Ray's files, e.g. from another machine) a new Tune run over the trials without a final.json
+                restore = resume and _ray.can_restore(str(out))
+                configs = [{**t.as_dict(), "root": str(out)} for t in pending]
                 _ray.run_tune(_tune_trial, configs, experiment_dir=str(out), dirname=lambda c: c["id"],
-                              max_concurrent=max_concurrent, resume=resume)
+                              max_concurrent=max_concurrent, resume=restore)
         finally:
             watcher.stop()
         cpus = connection.cpus
@@ -209,6 +219,15 @@ def run_sweep(spec: SweepSpec, spec_text: str, out: str | Path, *, address: str 
         trials = optuna_trials(out, spec)
     return write_results(spec, out, trials, wall_s=wall_s,
                          ray={"address": connection.address, "cpus": cpus, "max_concurrent": max_concurrent})
+
+
+def summarise_sweep(spec: SweepSpec, spec_text: str, out: str | Path) -> SweepResult:
+    """The results of what has finished in the sweep folder ``out`` (``--resume --summarise-only``): nothing runs
+    and no Ray starts; ``sweep.json``, ``sweep.csv`` and the figures are rewritten."""
+    out = Path(out).resolve()
+    check_out(out, spec_text, True)
+    trials = spec.trials() if spec.search != "optuna" else optuna_trials(out, spec)
+    return write_results(spec, out, trials, wall_s=0.0, ray={"address": None, "cpus": 0, "max_concurrent": None})
 
 
 class _Watcher:
