@@ -55,7 +55,7 @@ the env action's translation increments.
   pointed backwards, which no instructor arrow does, so a trainee could tell them from real ones. The blocks cut
   the paired trial's light episodes into pieces, and each piece was a new onset. In the default study that sham
   showed 7-63 light episodes a trial, against 2-13 for the full instructor on the same novices
-  (``docs/instructor-study/``). A negative control should hold everything but the information: the same
+  (``docs/instructor-study/uniform-sham/``). A negative control should hold everything but the information: the same
   arrows, the same light episodes and the same time in each zone, only not when they apply.
 - ``oracle``: no cue episodes: every step the agent's deterministic action on the observation one latency ago
   (one lognormal draw per trial) blended with the novice's, a = (1−g)·a_novice + g·a_agent (all five

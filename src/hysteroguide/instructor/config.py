@@ -38,7 +38,9 @@ class InstructorConfig:
     stop_red_s: float = 1.0  # "stop - withdraw" after 1 s in red (or at STOP) [E]
     slow_speed_percentile: float = 95.0  # "slow down": tip speed above the expert P95 while force rises... [E]
     slow_os_percentile: float = 90.0  # ...or above the expert P90 within 3 mm of the internal os [E]
-    slow_min_force_n: float = 0.0  # ...and only while |F| is at least this (0: at any force) [E]
+    # ...and only while |F| is at least this (0: at any force). 0-2 N on the tuning novices moved F_i only
+    # within the noise and left 3-5 messages a trial (docs/instructor-slow-floor.json), so it stays 0 [E]
+    slow_min_force_n: float = 0.0
     os_window_mm: float = 3.0  # "the internal os" = within 3 mm of it along the canal [E]
     pause_min_s: float = 0.3  # a pause at the os = idle for at least this long [E]
     advance_idle_percentile: float = 90.0  # "you can advance": idle longer than the experts' P90 spell here [E]
