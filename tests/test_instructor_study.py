@@ -5,6 +5,7 @@ from __future__ import annotations
 
 import dataclasses
 import json
+from types import SimpleNamespace
 
 import numpy as np
 import pytest
@@ -12,8 +13,9 @@ import pytest
 from hysteroguide.envs.cervical_passage import CervicalPassageEnv
 from hysteroguide.envs.config import EnvConfig
 from hysteroguide.envs.scripted import CentrelinePolicy
+from hysteroguide.evaluation import instructor_stats
 from hysteroguide.evaluation.follower import CueFollower, FollowerConfig, SilentRecord, latency_stats
-from hysteroguide.evaluation.instructor_stats import paired_change
+from hysteroguide.evaluation.instructor_stats import paired_change, summarise
 from hysteroguide.evaluation.instructor_study import StudyConfig
 from hysteroguide.experts import novice as nv
 from hysteroguide.experts.cohort import expert_by_name
@@ -246,6 +248,38 @@ def test_paired_change_statistics():
     assert gaps["n"] == 1 and gaps["median_pct"] == pytest.approx(100.0)
 
 
+def _row(index, arm, fi, te, success=True):
+    return {"index": index, "arm": arm, "success": success, "max_force_N": 2.0, "integral_force_Ns": fi,
+            "force_fft": 1.0, "execution_time_s": te, "time_above_3n_s": 0.0, "cue_episodes": 1, "duration_s": te,
+            "messages": 0}
+
+
+def test_the_arrow_arms_are_also_compared_with_the_sham_of_the_same_novice(monkeypatch):
+    rows = []
+    for i in range(6):  # the sham takes 20 % off no cues; direction 50 %, so 37.5 % off the sham
+        fi = 10.0 + 5 * i
+        rows += [_row(i, "none", fi, 60.0), _row(i, "sham", 0.8 * fi, 48.0), _row(i, "direction", 0.5 * fi, 30.0),
+                 _row(i, "full", 0.8 * fi, 48.0 if i else 40.0, success=i != 5), _row(i, "force", fi, 60.0)]
+    config = StudyConfig(n_novices=6, arms=("none", "direction", "force", "full", "sham"), bootstrap_resamples=200)
+    experts = [SimpleNamespace(success=True, max_force_N=1.0, integral_force_Ns=v, force_fft=1.0, execution_time_s=20.0)
+               for v in (4.0, 5.0, 6.0)]
+    arms = summarise(rows, experts, config, metrics=("integral_force_Ns", "execution_time_s"))
+    d = arms["direction"]["change_vs_sham"]
+    assert d["integral_force_Ns"]["median_pct"] == pytest.approx(-37.5) and d["integral_force_Ns"]["n"] == 6
+    assert d["execution_time_s"]["median_pct"] == pytest.approx(-37.5)
+    f = arms["full"]["change_vs_sham"]
+    assert f["integral_force_Ns"]["median_pct"] == pytest.approx(0.0) and f["integral_force_Ns"]["p"] == 1.0
+    assert f["execution_time_s"]["n"] == 5  # t_e only where both attempts succeeded (novice 5 failed in full)
+    assert f["execution_time_s"]["median_pct"] == pytest.approx(0.0)  # novice 0: -16.7 %, the rest 0
+    assert "change_vs_sham" not in arms["force"] and "change_vs_sham" not in arms["sham"]
+    assert arms["direction"]["change_vs_none"]["integral_force_Ns"]["median_pct"] == pytest.approx(-50.0)
+    # the comparison with the sham draws from a generator of its own: without it, every other figure is the same
+    monkeypatch.setattr(instructor_stats, "CUE_ARMS", ())
+    without = summarise(rows, experts, config, metrics=("integral_force_Ns", "execution_time_s"))
+    assert all("change_vs_sham" not in b for b in without.values())
+    assert without == {a: {k: v for k, v in b.items() if k != "change_vs_sham"} for a, b in arms.items()}
+
+
 def test_study_seed_ranges_are_separate():
     held = StudyConfig(n_novices=10).novices()
     tune = StudyConfig(n_novices=10, held_out=False).novices()
@@ -362,8 +396,9 @@ def test_instructor_evaluate_smoke_run_writes_results_and_report(small_params, s
             assert {"median_pct", "ci95", "p"} <= set(block["change_vs_none"]["integral_force_Ns"])
     assert data["n_novices"] == 1 and data["held_out"] is True and len(data["seeds"]) == 1
     assert len(data["attempts"]) == 6 and all(r["outcome"] == "time_limit" for r in data["attempts"])
+    assert {a for a, b in data["arms"].items() if "change_vs_sham" in b} == {"direction", "full"}
     page = (out / "report.html").read_text()
-    assert "<img" in page and "sham" in page
+    assert "<img" in page and "sham" in page and "Paired change against the sham" in page
     assert json.loads((tmp_path / "r.json").read_text())["seeds"] == data["seeds"]
     # an interrupted study goes on with --resume: the first job's two attempts kept, a torn line skipped, the
     # rest run again, and the attempts are those of the uninterrupted run
@@ -376,6 +411,7 @@ def test_instructor_evaluate_smoke_run_writes_results_and_report(small_params, s
     assert res.exit_code == 0, res.output
     again = json.loads((out / "results.json").read_text())
     assert again["timings"]["resumed_attempts"] == 2
+    assert again["timings"]["earlier_runs"] == []  # the results.json of the first run was deleted above
     assert again["attempts"] == data["attempts"] and again["arms"]["none"] == data["arms"]["none"]
     # what is measured so far, without running anything: the missing attempts listed
     lines = (out / "attempts.jsonl").read_text().splitlines()
@@ -386,9 +422,13 @@ def test_instructor_evaluate_smoke_run_writes_results_and_report(small_params, s
     assert len(part["attempts"]) == 2 and {m["arm"] for m in part["missing"]} == {"direction", "force", "full",
                                                                                    "oracle"}
     assert part["arms"]["sham"]["n"] == 1 and part["arms"]["full"]["n"] == 0
+    runs = part["timings"]["earlier_runs"]  # the resumed run's cost is kept; summarising measures nothing
+    assert [r["measured_attempts"] for r in runs] == [4] and runs[0]["total_s"] == again["timings"]["total_s"]
     assert len((out / "attempts.jsonl").read_text().splitlines()) == 2  # nothing ran
     res = CliRunner().invoke(app, common)  # and on to the whole study again
-    assert res.exit_code == 0 and json.loads((out / "results.json").read_text())["attempts"] == data["attempts"]
+    whole = json.loads((out / "results.json").read_text())
+    assert res.exit_code == 0 and whole["attempts"] == data["attempts"]
+    assert whole["timings"]["earlier_runs"] == runs and "4 in " in (out / "report.html").read_text()
     res = CliRunner().invoke(app, [*common[:-1], "--summarise-only"])
     assert res.exit_code == 2 and "needs --resume" in res.output
     # the study taken on to 2 novices: the first novice's attempts reused, the second's run (novice-major jobs)

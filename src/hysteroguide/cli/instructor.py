@@ -124,6 +124,8 @@ def evaluate_cmd(
         results = run_study(config, policy_path=str(policy), demos_root=experts, anatomy=params, progress=on_attempt,
                             attempts_log=out / "attempts.jsonl", mapper=mapper, done_rows=done_rows,
                             run_missing=not summarise_only)
+    if resume:  # the runs that measured the attempts before this one keep their cost in results.json
+        results["timings"]["earlier_runs"] = _earlier_runs(out / "results.json")
     write_json(out / "results.json", results)
     t = results["timings"]["total_s"]
     changed = {k: v for k, v in params.to_dict().items() if AnatomyParams().to_dict().get(k) != v}
@@ -134,11 +136,29 @@ def evaluate_cmd(
                                       "experts": str(experts), "workers": results["timings"]["workers"],
                                       "wall time": f"{t / 60:.1f} min" + (
                                           f" (this run; {results['timings']['resumed_attempts']} attempts were "
-                                          "measured before it)" if resume else "")})
+                                          "measured before it" + "".join(
+                                              f"; {r['measured_attempts']} in {r['total_s'] / 60:.1f} min on "
+                                              f"{r['workers']} workers" for r in results["timings"]["earlier_runs"])
+                                          + ")" if resume else "")})
     if json_path is not None:
         write_json(json_path, results)
     _print(results)
     console.print(f"wrote {out}/results.json and report.html ({t / 60:.1f} min)")
+
+
+def _earlier_runs(path: Path) -> list[dict]:
+    """The timings of every earlier run of a study that measured attempts (from its results.json; [] when there
+    is none or it cannot be read): each ``total_s``, ``workers`` and ``measured_attempts``."""
+    try:
+        prev = json.loads(path.read_text())
+        t = prev["timings"]
+        runs = list(t.get("earlier_runs", []))
+        measured = len(prev["attempts"]) - int(t["resumed_attempts"])
+        if measured > 0:
+            runs.append({"total_s": t["total_s"], "workers": t["workers"], "measured_attempts": measured})
+        return runs
+    except (OSError, ValueError, KeyError, TypeError):
+        return []
 
 
 def _default_policy(params):

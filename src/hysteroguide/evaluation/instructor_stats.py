@@ -6,6 +6,12 @@ as an independent group, and §4.7's goals (``shared/reference/instructor-eviden
 - :func:`unpaired_change`: the same for an independent group (Mann-Whitney U, r = 2U/(n1 n2) − 1);
 - :func:`summarise`: the ``arms`` block of a study's results.json from its attempt rows (t_e only over novices
   who succeeded in both attempts); :func:`goals`: each goal with its figure and whether it was met.
+
+The arrow arms (direction, full) also get ``change_vs_sham``: the same paired change against the sham
+attempt of the same novice. The sham holds the cues' number and kind but not their timing, so this is the part
+of an arm's effect that is the information in its cues (the yoked sham itself helps the follower model's
+novices: its mostly-forward arrows end their waits). Its bootstrap draws come from a generator of their own, so
+adding it left every ``change_vs_none`` figure as it was.
 """
 
 from __future__ import annotations
@@ -84,6 +90,21 @@ def finite_median(values: Sequence[float]) -> float:
     return float(np.median(x)) if len(x) else math.nan
 
 
+CUE_ARMS = ("direction", "full")  # the arms whose cues the sham holds (arrows; full: and the light)
+
+
+def _paired_block(base: dict[int, dict[str, Any]], got: dict[int, dict[str, Any]], metrics: Sequence[str],
+                  rng: np.random.Generator, resamples: int) -> dict[str, Any]:
+    """paired_change of ``got`` against ``base`` per metric over the novices in both (t_e only where both
+    attempts succeeded)."""
+    idx = [i for i in sorted(base) if i in got]
+    out = {}
+    for k in metrics:
+        keep = [i for i in idx if k != "execution_time_s" or (base[i]["success"] and got[i]["success"])]
+        out[k] = paired_change([base[i][k] for i in keep], [got[i][k] for i in keep], rng, resamples)
+    return out
+
+
 def summarise(rows: list[dict[str, Any]], expert_metrics: list[Any], config: StudyConfig,
               metrics: Sequence[str] = (*PAPER_METRICS, "time_above_3n_s")) -> dict[str, Any]:
     """The ``arms`` block of results.json (and the goals) from every attempt's row."""
@@ -108,13 +129,15 @@ def summarise(rows: list[dict[str, Any]], expert_metrics: list[Any], config: Stu
                                               for i in paired])) if paired else math.nan,
         }
         if arm != "none":
-            for k in metrics:
-                xs = [none[i][k] if (k != "execution_time_s" or (none[i]["success"] and got[i]["success"]))
-                      else math.nan for i in paired]
-                ys = [got[i][k] if (k != "execution_time_s" or (none[i]["success"] and got[i]["success"]))
-                      else math.nan for i in paired]
-                block["change_vs_none"][k] = paired_change(xs, ys, rng, config.bootstrap_resamples)
+            block["change_vs_none"] = _paired_block(none, got, metrics, rng, config.bootstrap_resamples)
         arms[arm] = block
+    sham = by_arm.get("sham", {})
+    if sham and "sham" in config.arms:
+        srng = np.random.default_rng(np.random.SeedSequence([config.seed, 0x5A4E]))
+        for arm in CUE_ARMS:
+            if arm in arms:
+                arms[arm]["change_vs_sham"] = _paired_block(sham, by_arm.get(arm, {}), metrics, srng,
+                                                            config.bootstrap_resamples)
     # the expert cohort (independent of the novices: unpaired)
     ex = {k: [float(getattr(m, k)) for m in expert_metrics] for k in PAPER_METRICS}
     arms["experts"] = {

@@ -65,6 +65,19 @@ def _pct(c: dict[str, Any] | None) -> str:
     return f"{c['median_pct']:+.1f} % [{lo:+.1f}, {hi:+.1f}]"
 
 
+def _change_rows(arms: dict[str, Any], key: str, metrics: list[str]) -> list[str]:
+    """One table row per arm that has ``key`` (change_vs_none / change_vs_sham): % change, CI, p and r."""
+    rows = []
+    for arm, b in arms.items():
+        if arm == "none" or not b.get(key):
+            continue
+        c = b[key]
+        cells = "".join(f"<td>{_pct(c.get(m))}<br><span class='note'>p = {_p(c.get(m, {}).get('p', math.nan))}, "
+                        f"r = {_fmt(c.get(m, {}).get('rank_biserial', math.nan))}</span></td>" for m in metrics)
+        rows.append(f"<tr><td><b>{arm}</b></td>{cells}</tr>")
+    return rows
+
+
 def render_study(results: dict[str, Any], figure: Path, info: dict[str, Any]) -> str:
     arms = results["arms"]
     metrics = list(METRIC_LABELS)
@@ -74,15 +87,13 @@ def render_study(results: dict[str, Any], figure: Path, info: dict[str, Any]) ->
         med = "".join(f"<td>{_fmt(b['median'].get(m))}</td>" for m in metrics)
         rows.append(f"<tr><td><b>{arm}</b> <span class='note'>{html.escape(ARM_TEXT.get(arm, ''))}</span></td>"
                     f"<td>{b.get('n', '–')}</td><td>{_fmt(100 * b['success_rate'], 0)} %</td>{med}</tr>")
-    changes = []
-    for arm, b in arms.items():
-        if arm == "none":
-            continue
-        cells = "".join(f"<td>{_pct(b['change_vs_none'].get(m))}<br><span class='note'>p = "
-                        f"{_p(b['change_vs_none'].get(m, {}).get('p', math.nan))}, r = "
-                        f"{_fmt(b['change_vs_none'].get(m, {}).get('rank_biserial', math.nan))}</span></td>"
-                        for m in metrics)
-        changes.append(f"<tr><td><b>{arm}</b></td>{cells}</tr>")
+    changes = _change_rows(arms, "change_vs_none", metrics)
+    vs_sham = _change_rows(arms, "change_vs_sham", metrics)
+    sham_table = "" if not vs_sham else f"""<h2>Paired change against the sham</h2>
+<p class="note">The same statistics against the sham attempt of the same novice. The sham shows the paired no-cue
+trial's own arrows and light episodes at random times: what is left here is the information in the cues, not the
+act of showing them.</p>
+<table><tr><th>arm</th>{head}</tr>{''.join(vs_sham)}</table>"""
     goal_rows = []
     for name, g in results.get("goals", {}).items():
         if isinstance(g, dict):
@@ -107,6 +118,7 @@ reference. Guided performance under an assumed cue-following model — not learn
 signed-rank; r: matched-pairs rank-biserial (negative: the arm lower). t<sub>e</sub> over novices who succeeded in
 both attempts. The expert row is unpaired (Mann-Whitney, medians).</p>
 <table><tr><th>arm</th>{head}</tr>{''.join(changes)}</table>
+{sham_table}
 <h2>Goals (§4.7 of the evidence document)</h2>
 <table><tr><th>goal</th><th>measured</th><th></th></tr>{''.join(goal_rows)}</table>
 <h2>Box plots</h2>
