@@ -20,12 +20,15 @@ $(STAMP): $(BIN)/python pyproject.toml
 setup: $(STAMP)
 
 # Two worker processes (pytest-xdist): the tests are single-threaded (torch and numba at one thread each), so two
-# cores run the suite in ~10 min instead of ~15. TEST_WORKERS=0 runs it in this process. The browser tests run
-# after, in one process of their own: inside an xdist worker the high-force browser test twice took its worker down.
+# cores run the suite in ~10 min instead of ~15. TEST_WORKERS=0 runs it in this process. The web trainer's tests
+# (its real-time trial threads) run after, in one process of their own: inside an xdist worker that had run other
+# modules (Ray's among them) the high-force browser test twice took its worker down, and CI once lost a worker,
+# with no trace, in the last test of test_trainer_app.py (stop 30, 2026-12-24); alone they never failed here.
 TEST_WORKERS ?= 2
+TRAINER_TESTS = tests/test_trainer_app.py tests/test_trainer_browser.py
 test: $(STAMP) browser
-	$(BIN)/python -m pytest -q -n $(TEST_WORKERS) --ignore=tests/test_trainer_browser.py
-	$(BIN)/python -m pytest -q tests/test_trainer_browser.py
+	$(BIN)/python -m pytest -q -n $(TEST_WORKERS) $(addprefix --ignore=,$(TRAINER_TESTS))
+	$(BIN)/python -m pytest -q $(TRAINER_TESTS)
 
 # The browser tests drive Debian's chromium through Playwright (never 'playwright install', which downloads
 # browsers). Installed here when missing and apt is usable (root); otherwise those tests skip and say why.
