@@ -129,13 +129,29 @@ def test_keys_move_the_scope_on_the_server_and_the_view_is_drawn(server, page):
     assert stats["input_latency_ms"]["n"] > 0
 
 
+HIGH_FORCE = ("window.__hg.state === 'running' && window.__hg.lastHeader && window.__hg.lastHeader.force_n > 1.0 "
+              "&& window.__hg.lastHeader.guidance.zone !== 'green'")
+
+
 def test_force_gauge_and_a_cue_in_a_high_force_state(server, page):
     _, url = server
-    _start(page, url, "&view=research")
-    page.keyboard.down("KeyW")
-    page.keyboard.down("KeyR")  # advance while lifting the tip into the anterior wall
-    page.wait_for_function("window.__hg.lastHeader && window.__hg.lastHeader.force_n > 1.0 && "
-                           "window.__hg.lastHeader.guidance.zone !== 'green'", timeout=60_000)
+    seen = []
+    for _ in range(3):  # a new trial if one ends first (a fresh-clone run beside other work, 2026-12-24: the
+        # starved page's keys reached the server too late, so the scope held still until the time limit)
+        _start(page, url, "&view=research")
+        page.keyboard.down("KeyW")
+        page.keyboard.down("KeyR")  # advance while lifting the tip into the anterior wall
+        page.wait_for_function(f"({HIGH_FORCE}) || window.__hg.state === 'ended'", timeout=60_000)
+        if page.evaluate(HIGH_FORCE):
+            break
+        page.keyboard.up("KeyR")
+        page.keyboard.up("KeyW")
+        seen.append(page.evaluate("JSON.stringify({s: window.__hg.state, h: window.__hg.lastHeader && "
+                                  "[window.__hg.lastHeader.t, window.__hg.lastHeader.force_n, "
+                                  "window.__hg.lastHeader.guidance.zone], e: window.__hg.lastTrialEnd && "
+                                  "window.__hg.lastTrialEnd.outcome})"))
+    else:
+        raise AssertionError(f"no trial reached amber above 1 N: {seen}")
     page.keyboard.up("KeyR")
     page.keyboard.up("KeyW")
     zone = page.get_attribute("#gauge", "data-zone")
