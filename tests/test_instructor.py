@@ -8,17 +8,18 @@ import pytest
 from hysteroguide.envs.cervical_passage import CM, angles_from_axis
 from hysteroguide.instructor import ExpertCohort, ExpertReference, FadingSchedule, Instructor, InstructorConfig
 from hysteroguide.instructor.cues import ForceZone, MessageBoard, scope_frame
-from hysteroguide.instructor.reference import FEATURES, trajectory_features
+from hysteroguide.instructor.reference import FEATURES, RULE_FEATURES, trajectory_features
 
 DT = 1 / 30
 
 
 def _reference(bins=40, bin_mm=2.0, lo=-10.0):
     """Expert values per bin: force uniform on [0, 1] N, force rate on [-2, 2] N/s, speed on [0, 5] mm/s,
-    offset on [0, 1] mm, heading on [0, 10] deg; idle spells of 0.1-1 s."""
+    offset on [0, 1] mm, heading on [0, 10] deg (the rule series: advance as speed, force rise as force rate);
+    idle spells of 0.1-1 s."""
     u = np.linspace(0.0, 1.0, 101)
     scale = {"force_n": (0, 1), "force_rate_n_s": (-2, 2), "speed_mm_s": (0, 5), "offset_mm": (0, 1),
-             "heading_deg": (0, 10)}
+             "heading_deg": (0, 10), "advance_mm_s": (0, 5), "force_rise_n_s": (-2, 2)}
     values = {k: [np.sort(a + (b - a) * u) for _ in range(bins)] for k, (a, b) in scale.items()}
     idle = [np.linspace(0.1, 1.0, 10) for _ in range(bins)]
     return ExpertReference(bin_mm, lo + bin_mm * np.arange(bins + 1), values, idle, 25)
@@ -143,9 +144,9 @@ def test_stop_zone_fires_the_safety_message(coach, default_anatomy):
     assert g.zone == "stop" and g.message.key == "stop_withdraw" and "stop" in g.message.rule
 
 
-def _fast_rising(coach, anatomy):
+def _fast_rising(coach, anatomy, steps=6):
     obs = _obs(anatomy, 4.0)
-    for k in range(6):  # 20 mm/s (experts: <= 5 mm/s) while the force rises, 0.1 -> 0.35 N
+    for k in range(steps):  # 20 mm/s (experts: <= 5 mm/s) while the force rises, 0.1 -> 0.35 N in 6 steps
         o = obs.copy()
         o[9] = 0.1 + 0.05 * k
         g = coach.step(o, {"time_s": k * DT}, np.array([0.7, 0, 0, 0, 0]))
@@ -154,18 +155,83 @@ def _fast_rising(coach, anatomy):
 
 
 def test_fast_advance_with_rising_force_says_slow_down(coach, default_anatomy):
-    g = _fast_rising(coach, default_anatomy)
+    assert _fast_rising(coach, default_anatomy).message is None  # 0.17 s: within the default 0.4 s dwell
+    g = _fast_rising(coach, default_anatomy, steps=16)  # 0.5 s
     assert g.message is not None and g.message.key == "slow_down" and "mm/s" in g.message.rule
     assert g.score_cause == "speed_mm_s"
 
 
 def test_slow_down_waits_for_the_force_floor_when_one_is_set(default_anatomy):
-    quiet = Instructor(forward_policy, _cohort(default_anatomy), InstructorConfig(slow_min_force_n=0.5))
+    quiet = Instructor(forward_policy, _cohort(default_anatomy), InstructorConfig(slow_min_force_n=0.5,
+                                                                                  slow_dwell_s=0.0))
     g = _fast_rising(quiet, default_anatomy)  # the same fast advance, below 0.5 N throughout
     assert g.message is None and g.score_cause == "speed_mm_s"  # the score still names the speed
-    fires = Instructor(forward_policy, _cohort(default_anatomy), InstructorConfig(slow_min_force_n=0.3))
+    fires = Instructor(forward_policy, _cohort(default_anatomy), InstructorConfig(slow_min_force_n=0.3,
+                                                                                  slow_dwell_s=0.0))
     g = _fast_rising(fires, default_anatomy)  # 0.35 N at the last step
     assert g.message is not None and g.message.key == "slow_down"
+
+
+def test_slow_down_waits_for_its_dwell(default_anatomy):
+    """The fast advance is fast from its 2nd step (t = DT) on; with a 0.1 s dwell "slow down" comes at 4 DT, with
+    0.5 s not within the 6 steps."""
+    patient = Instructor(forward_policy, _cohort(default_anatomy), InstructorConfig(slow_dwell_s=0.5))
+    assert _fast_rising(patient, default_anatomy).message is None
+    prompt = Instructor(forward_policy, _cohort(default_anatomy), InstructorConfig(slow_dwell_s=0.1))
+    obs, said = _obs(default_anatomy, 4.0), []
+    for k in range(6):
+        o = obs.copy()
+        o[9] = 0.1 + 0.05 * k
+        g = prompt.step(o, {"time_s": k * DT}, np.array([0.7, 0, 0, 0, 0]))
+        said += [(k, g.message.rule)] if g.message_new else []
+        obs = _advance(obs, 20.0 * DT)
+    assert [k for k, _ in said] == [4] and said[0][1].endswith("for 0.1 s")
+
+
+def test_a_replay_says_what_the_live_instructor_said(default_anatomy):
+    from hysteroguide.instructor import replay
+
+    obs = [_obs(default_anatomy, 4.0)]
+    for k in range(12):  # 20 mm/s with a rising force, then held still
+        o = _advance(obs[-1], 20.0 * DT if k < 6 else 0.0)
+        o[9] = 0.1 + 0.05 * k
+        obs.append(o)
+    acts = np.tile([0.7, 0, 0, 0, 0], (12, 1))
+    prompt = InstructorConfig(slow_dwell_s=0.0)
+    live = Instructor(forward_policy, _cohort(default_anatomy), prompt)
+    live.reset()
+    heard = [(round(g.time_s, 6), g.message.key) for k in range(12)
+             if (g := live.step(obs[k + 1], {"time_s": (k + 1) * DT}, acts[k])).message_new]
+    said = replay(Instructor(forward_policy, _cohort(default_anatomy), prompt), np.array(obs), acts)
+    assert heard and [(round(s.time_s, 6), s.key) for s in said] == heard and said[0].key == "slow_down"
+    with pytest.raises(ValueError, match="one row more"):
+        replay(live, np.array(obs[:-1]), acts)
+
+
+def test_lateral_tremor_without_progress_along_the_canal_is_not_told_to_slow_down(coach, default_anatomy):
+    """A tip shaking +-0.5 mm across the canal (30 mm/s of 3-D speed, far above the experts' 5 mm/s) at a fixed
+    depth while the force rises: the score names the speed, but the "slow down" rule reads progress along the
+    canal over 0.2 s, which is nil, so it stays quiet."""
+    for k in range(12):
+        o = _obs(default_anatomy, 4.0, force_n=0.1 + 0.02 * k, offset_mm=0.5 * (-1) ** k)
+        g = coach.step(o, {"time_s": k * DT}, np.array([0.7, 0, 0, 0, 0]))
+        assert g.message is None or g.message.key != "slow_down"
+    assert g.features["speed_mm_s"] > 25 and abs(g.features["advance_mm_s"]) < 0.5
+    assert g.score_cause == "speed_mm_s"
+
+
+def test_window_rate_is_the_slope_over_the_last_window():
+    from hysteroguide.instructor.reference import WindowRate, window_rates
+
+    t = np.arange(20) * DT
+    v = 3.0 * t + 0.2 * (t > 0.4)  # slope 3, one step of 0.2 at t = 0.43 s
+    r = window_rates(t, v, window_s=0.2)
+    assert r[0] == 0.0 and r[1] == pytest.approx(3.0)
+    assert r[6] == pytest.approx(3.0)  # a full window: (v[6] - v[0]) / 0.2
+    assert r[13] == pytest.approx(3.0 + 0.2 / 0.2)  # the step is inside the window [t7, t13]...
+    assert r[19] == pytest.approx(3.0)  # ...and has left it by t19 (window [t13, t19])
+    online = WindowRate(0.2)
+    assert [online.update(a, b) for a, b in zip(t, v, strict=True)] == pytest.approx(list(r))
 
 
 def test_reaching_the_internal_os_without_a_pause(coach, default_anatomy):
@@ -233,7 +299,7 @@ def test_reference_from_trajectories_puts_a_cohort_trial_mid_band(small_anatomy,
     trajs = demos.trajectories()
     ref = ExpertReference.from_trajectories(small_anatomy, trajs)
     f = trajectory_features(small_anatomy, trajs[0])
-    assert set(FEATURES) <= set(f)
+    assert set(FEATURES) <= set(f) and set(RULE_FEATURES) <= set(f) and set(RULE_FEATURES) <= set(ref.values)
     pct = [ref.percentile_of("force_n", d, x) for d, x in zip(f["depth_mm"], f["force_n"], strict=True)]
     assert 20 < float(np.median(pct)) < 80
     with pytest.raises(ValueError, match="at least one"):

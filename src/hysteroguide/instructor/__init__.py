@@ -16,6 +16,7 @@ from .critic import CriticBatch, CriticConfig, CriticOpinion, CriticStep, Critic
 from .cues import ZONES, DirectionCue, Message
 from .instructor import Guidance, Instructor
 from .reference import FEATURES, ExpertReference, step_features, trajectory_features
+from .replay import Said, replay
 
 __all__ = [
     "CUE_SETS",
@@ -37,6 +38,8 @@ __all__ = [
     "Instructor",
     "InstructorConfig",
     "Message",
+    "Said",
+    "replay",
     "step_features",
     "trajectory_features",
 ]

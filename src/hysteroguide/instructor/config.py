@@ -36,11 +36,18 @@ class InstructorConfig:
     message_interval_s: float = 2.0  # at most one new message per 2 s [E]
     message_max_repeats: int = 5  # the same message at most 5 times per trial [E]
     stop_red_s: float = 1.0  # "stop - withdraw" after 1 s in red (or at STOP) [E]
-    slow_speed_percentile: float = 95.0  # "slow down": tip speed above the expert P95 while force rises... [E]
+    # "slow down": progress along the canal over the last 0.2 s (reference.RULE_FEATURES; not the 3-D tip speed,
+    # which counts tremor and lateral corrections) above the experts' P95 while |F| rises over that window... [E]
+    slow_speed_percentile: float = 95.0
     slow_os_percentile: float = 90.0  # ...or above the expert P90 within 3 mm of the internal os [E]
     # ...and only while |F| is at least this (0: at any force). 0-2 N on the tuning novices moved F_i only
     # within the noise and left 3-5 messages a trial (docs/instructor-slow-floor.json), so it stays 0 [E]
     slow_min_force_n: float = 0.0
+    # ...and only once that has held this long (bandwidth feedback, as amber_entry_s). Calibrated on the expert
+    # cohort, never on novices: the shortest dwell at which the median expert trial hears no "slow down" (the
+    # experts replayed through the instructor, benchmarks/instructor_expert_messages.py, docs/instructor-expert-
+    # messages.json: 4.8 a trial at 0 s, 1.28 at 0.2, 0.88 at 0.3, 0.48 at 0.4 (median 0), 0.24 at 0.5) [E]
+    slow_dwell_s: float = 0.4
     os_window_mm: float = 3.0  # "the internal os" = within 3 mm of it along the canal [E]
     pause_min_s: float = 0.3  # a pause at the os = idle for at least this long [E]
     advance_idle_percentile: float = 90.0  # "you can advance": idle longer than the experts' P90 spell here [E]

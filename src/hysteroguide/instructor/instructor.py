@@ -24,7 +24,11 @@ Departures from ``shared/reference/instructor-evidence.md`` §4, and why:
 - the direction cue uses the translation part of the action only; the pitch/yaw part changes where the scope
   points, which the image-plane arrow of the translation already shows while the tip is in the canal;
 - the critic's opinion is a separate channel beside the expert-band score, never mixed into it: §2 lists why a
-  critic is a poor trainee score by itself (extrapolation, the reward designer's values, privileged state).
+  critic is a poor trainee score by itself (extrapolation, the reward designer's values, privileged state);
+- "slow down" reads the tip's progress along the canal over the last 0.2 s, and the force's rise over the same
+  window (``reference.RULE_FEATURES``), where §4.2 says "tip speed ... while force is rising": the 3-D tip
+  displacement between two policy steps also counts tremor and lateral corrections as speed (a test shakes the
+  tip across the canal at 30 mm/s and the rule stays quiet).
 """
 
 from __future__ import annotations
@@ -43,7 +47,7 @@ from .cohort import ExpertCohort
 from .config import CUE_SETS, InstructorConfig
 from .critic import CriticOpinion, CriticStep
 from .cues import DirectionCue, DirectionFilter, ForceZone, Message, MessageBoard
-from .reference import FEATURES, step_features
+from .reference import FEATURES, WindowRate, step_features
 
 
 def window_score(exceed: list[dict[str, float]], config: InstructorConfig) -> tuple[float, str, str | None]:
@@ -113,6 +117,8 @@ class Instructor:
         self.board.reset()
         n = max(1, round(self.config.score_window_s / self.dt))
         self._exceed: deque[dict[str, float]] = deque(maxlen=n)
+        self._advance, self._force_rise = WindowRate(), WindowRate()
+        self._fast_since: float | None = None
         self._prev_tip: np.ndarray | None = None
         self._prev_force: float | None = None
         self._prev_zone = "green"
@@ -134,17 +140,24 @@ class Instructor:
             fired.append(("stop_withdraw", f"in red for {t - self.zone.entered_at:.1f} s >= {c.stop_red_s:g} s"))
         if zone == "red" and self._prev_zone not in ("red", "stop"):
             fired.append(("ease_off", f"|F| = {f['force_n']:.1f} N entered red (>= {c.amber_max_n:g} N)"))
-        p_fast = ref.quantile("speed_mm_s", depth, c.slow_speed_percentile)
+        # "slow down": progress along the canal over the last 0.2 s (not the 3-D tip speed: see reference.py)
+        advance = f["advance_mm_s"]
+        p_fast = ref.quantile("advance_mm_s", depth, c.slow_speed_percentile)
         near_os = abs(depth - self.internal_os_mm) <= c.os_window_mm
         pressing = f["force_n"] >= c.slow_min_force_n
-        if f["speed_mm_s"] > p_fast and f["force_rate_n_s"] > 0 and pressing:
-            fired.append(("slow_down", f"tip speed {f['speed_mm_s']:.1f} mm/s > experts' P{c.slow_speed_percentile:g} "
-                                       f"{p_fast:.1f} mm/s here while the force rises"))
+        slow_rule = None
+        if advance > p_fast and f["force_rise_n_s"] > 0 and pressing:
+            slow_rule = (f"advancing {advance:.1f} mm/s > experts' P{c.slow_speed_percentile:g} {p_fast:.1f} mm/s "
+                         "here while the force rises")
         elif near_os and pressing:
-            p_os = ref.quantile("speed_mm_s", depth, c.slow_os_percentile)
-            if f["speed_mm_s"] > p_os:
-                fired.append(("slow_down", f"tip speed {f['speed_mm_s']:.1f} mm/s > experts' "
-                                           f"P{c.slow_os_percentile:g} {p_os:.1f} mm/s at the internal os"))
+            p_os = ref.quantile("advance_mm_s", depth, c.slow_os_percentile)
+            if advance > p_os:
+                slow_rule = (f"advancing {advance:.1f} mm/s > experts' P{c.slow_os_percentile:g} {p_os:.1f} mm/s "
+                             "at the internal os")
+        # bandwidth: said only once the condition has held for slow_dwell_s (as amber after its dwell)
+        self._fast_since = (t if self._fast_since is None else self._fast_since) if slow_rule else None
+        if slow_rule and t - self._fast_since >= c.slow_dwell_s - 1e-9:
+            fired.append(("slow_down", f"{slow_rule}, for {t - self._fast_since:.1f} s"))
         idle_s = 0.0 if self._idle_since is None else t - self._idle_since
         if depth >= self.internal_os_mm - c.os_window_mm and idle_s >= c.pause_min_s:
             self._paused_at_os = True
@@ -174,6 +187,8 @@ class Instructor:
         f = step_features(self.anatomy, tip, axis, force, self._prev_tip, self._prev_force, self.dt)
         self._prev_tip, self._prev_force = tip, force
         depth = f["depth_mm"]
+        f["advance_mm_s"] = self._advance.update(t, depth)
+        f["force_rise_n_s"] = self._force_rise.update(t, force)
         if f["speed_mm_s"] < IDLE_SPEED_THRESHOLD_M_S * 1e3:
             self._idle_since = t if self._idle_since is None else self._idle_since
         else:

@@ -15,11 +15,26 @@ recorded :class:`~hysteroguide.trajectory.Trajectory` (:func:`trajectory_feature
 ``depth_mm`` is the tip's arc length along the centreline (0 at the external os). The reference keeps, for every
 2 mm depth bin, each feature's sorted expert values (an empirical CDF), and the idle spells (tip slower than
 1 mm/s, as in the metrics) that started in the bin.
+
+Two more series, for the "slow down" rule only (:data:`RULE_FEATURES`; the score keeps the five above):
+
+| series | unit | meaning |
+|---|---|---|
+| ``advance_mm_s`` | mm/s | progress along the canal: the rate of change of ``depth_mm`` over :data:`RULE_WINDOW_S` |
+| ``force_rise_n_s`` | N/s | the rate of change of the force magnitude over the same window |
+
+Why: pushing too fast *along the canal* is what the rule means to catch (instructor-evidence.md §4.2, "advance
+slowly through the internal os"); the 3-D tip displacement between two policy steps also counts tremor and lateral
+corrections as speed. Both series are computed by one :class:`WindowRate`, online and from a recording. (The
+input was not why the rule fired its 5 allowed messages in every instructed attempt: replayed through the
+instructor, the experts themselves heard "slow down" 4.8 times a trial, since 5 % of their own samples exceed
+their P95; ``InstructorConfig.slow_dwell_s`` is the answer to that, ``benchmarks/instructor_expert_messages.py``.)
 """
 
 from __future__ import annotations
 
 import functools
+from collections import deque
 from collections.abc import Sequence
 from dataclasses import dataclass
 
@@ -30,6 +45,8 @@ from ..metrics.motion import IDLE_SPEED_THRESHOLD_M_S
 from ..trajectory import Trajectory
 
 FEATURES = ("force_n", "force_rate_n_s", "speed_mm_s", "offset_mm", "heading_deg")
+RULE_FEATURES = ("advance_mm_s", "force_rise_n_s")
+RULE_WINDOW_S = 0.2  # the rates of the "slow down" rule over 0.2 s (6 policy steps), as the score's window [E]
 MIN_BIN_SAMPLES = 30  # a bin with fewer expert samples borrows its nearest neighbours' [E]
 
 
@@ -39,8 +56,37 @@ def _heading_deg(anatomy: Anatomy, s: np.ndarray, axis: np.ndarray) -> np.ndarra
     return np.degrees(np.arccos(cos))
 
 
+class WindowRate:
+    """The rate of change of a series over the last ``window_s``: (newest - oldest) / their time apart, from
+    samples at most ``window_s`` old (0 until there are two samples)."""
+
+    def __init__(self, window_s: float = RULE_WINDOW_S) -> None:
+        self.window_s = float(window_s)
+        self.reset()
+
+    def reset(self) -> None:
+        self._t: deque[float] = deque()
+        self._v: deque[float] = deque()
+
+    def update(self, t: float, value: float) -> float:
+        self._t.append(float(t))
+        self._v.append(float(value))
+        while len(self._t) > 2 and self._t[-1] - self._t[1] >= self.window_s - 1e-9:
+            self._t.popleft()
+            self._v.popleft()
+        span = self._t[-1] - self._t[0]
+        return (self._v[-1] - self._v[0]) / span if span > 0 else 0.0
+
+
+def window_rates(t: np.ndarray, values: np.ndarray, window_s: float = RULE_WINDOW_S) -> np.ndarray:
+    """:class:`WindowRate` over a whole series (what the instructor computed online at each sample)."""
+    rate = WindowRate(window_s)
+    return np.array([rate.update(ti, vi) for ti, vi in zip(t, values, strict=True)], dtype=float)
+
+
 def trajectory_features(anatomy: Anatomy, traj: Trajectory, frame_skip: int = 5) -> dict[str, np.ndarray]:
-    """The step features of a recorded attempt, sampled every ``frame_skip`` physics steps (the policy rate)."""
+    """The step features of a recorded attempt, sampled every ``frame_skip`` physics steps (the policy rate),
+    with the rule series (:data:`RULE_FEATURES`)."""
     idx = np.arange(0, traj.n_steps, frame_skip)
     t = traj.time_s[idx]
     tip = traj.tip_m[idx]
@@ -52,7 +98,8 @@ def trajectory_features(anatomy: Anatomy, traj: Trajectory, frame_skip: int = 5)
     rate = np.diff(force, prepend=force[:1]) / dt
     return {"time_s": t, "depth_mm": s * 1e3, "force_n": force, "force_rate_n_s": np.nan_to_num(rate),
             "speed_mm_s": np.nan_to_num(speed) * 1e3, "offset_mm": dist * 1e3,
-            "heading_deg": _heading_deg(anatomy, s, traj.axis[idx])}
+            "heading_deg": _heading_deg(anatomy, s, traj.axis[idx]),
+            "advance_mm_s": window_rates(t, s * 1e3), "force_rise_n_s": window_rates(t, force)}
 
 
 def step_features(anatomy: Anatomy, tip: np.ndarray, axis: np.ndarray, force_n: float, prev_tip: np.ndarray | None,
@@ -104,7 +151,7 @@ class ExpertReference:
         nb = len(edges) - 1
         which = np.clip(np.digitize(depth, edges) - 1, 0, nb - 1)
         values = {}
-        for name in FEATURES:
+        for name in FEATURES + RULE_FEATURES:
             col = np.concatenate([f[name] for f in feats])
             values[name] = [np.sort(col[which == b]) for b in range(nb)]
         spells = [sp for f in feats for sp in idle_spells(f["time_s"], f["depth_mm"], f["speed_mm_s"])]
