@@ -245,6 +245,26 @@ def test_reaching_the_internal_os_without_a_pause(coach, default_anatomy):
     assert "pause_os" in keys and keys.count("pause_os") == 1
 
 
+def test_a_pause_at_the_os_with_a_shaking_hand_counts_as_a_pause(default_anatomy):
+    """Held 2.5 mm before the os for 0.5 s with the tip shaking 0.1 mm across the canal (3 mm/s of 3-D speed, no
+    progress along it), then through the os at 2 mm/s: no "pause at the internal os". Without the hold: told."""
+    L = default_anatomy.geometry.canal_length_m * 1e3
+
+    def keys_of(hold_steps):
+        coach = Instructor(forward_policy, _cohort(default_anatomy))
+        keys, s = [], L - 2.5
+        for k in range(hold_steps + 45):
+            moving = k >= hold_steps
+            s += 2.0 * DT if moving else 0.0
+            o = _obs(default_anatomy, s, offset_mm=0.0 if moving else 0.05 * (-1) ** k)
+            g = coach.step(o, {"time_s": k * DT}, np.array([0.07, 0, 0, 0, 0]))
+            keys.append(g.message.key if g.message_new else None)
+        return keys
+
+    assert "pause_os" not in keys_of(15)
+    assert keys_of(0).count("pause_os") == 1
+
+
 def test_idle_at_low_force_says_you_can_advance(coach, default_anatomy):
     obs = _obs(default_anatomy, 8.0, force_n=0.2)
     keys = []

@@ -123,6 +123,7 @@ class Instructor:
         self._prev_force: float | None = None
         self._prev_zone = "green"
         self._idle_since: float | None = None
+        self._held_since: float | None = None  # since when the tip has made no progress along the canal
         self._paused_at_os = False
         self._told_pause = False
 
@@ -159,7 +160,10 @@ class Instructor:
         if slow_rule and t - self._fast_since >= c.slow_dwell_s - 1e-9:
             fired.append(("slow_down", f"{slow_rule}, for {t - self._fast_since:.1f} s"))
         idle_s = 0.0 if self._idle_since is None else t - self._idle_since
-        if depth >= self.internal_os_mm - c.os_window_mm and idle_s >= c.pause_min_s:
+        # a pause at the os = no progress along the canal (|advance| < the idle speed) for pause_min_s: the 3-D
+        # speed never fell below 1 mm/s for that long near the os in any of the 25 expert trials (tremor)
+        held_s = 0.0 if self._held_since is None else t - self._held_since
+        if depth >= self.internal_os_mm - c.os_window_mm and held_s >= c.pause_min_s - 1e-9:
             self._paused_at_os = True
         if (not self._paused_at_os and not self._told_pause
                 and self.internal_os_mm - 1.0 <= depth <= self.internal_os_mm + 1.0):
@@ -193,6 +197,10 @@ class Instructor:
             self._idle_since = t if self._idle_since is None else self._idle_since
         else:
             self._idle_since = None
+        if abs(f["advance_mm_s"]) < IDLE_SPEED_THRESHOLD_M_S * 1e3:
+            self._held_since = t if self._held_since is None else self._held_since
+        else:
+            self._held_since = None
         green_max = ref.quantile("force_n", depth, c.green_percentile)
         zone = self.zone.update(t, force, green_max)
         agent = np.asarray(self.policy(o.astype(np.float32)), dtype=np.float64).reshape(-1)
