@@ -46,7 +46,7 @@ class InstructorConfig:
     # ...and only once that has held this long (bandwidth feedback, as amber_entry_s). Calibrated on the expert
     # cohort, never on novices: the shortest dwell at which the median expert trial hears no "slow down" (the
     # experts replayed through the instructor, benchmarks/instructor_expert_messages.py, docs/instructor-expert-
-    # messages.json: 4.8 a trial at 0 s, 1.28 at 0.2, 0.88 at 0.3, 0.48 at 0.4 (median 0), 0.24 at 0.5) [E]
+    # messages.json: 4.8 a trial at 0 s, 1.40 at 0.2, 0.96 at 0.3, 0.56 at 0.4 (median 0), 0.28 at 0.5) [E]
     slow_dwell_s: float = 0.4
     os_window_mm: float = 3.0  # "the internal os" = within 3 mm of it along the canal [E]
     pause_min_s: float = 0.3  # a pause at the os = idle for at least this long [E]
