@@ -31,10 +31,10 @@ import numpy as np  # noqa: E402
 
 from hysteroguide._io import write_json  # noqa: E402
 from hysteroguide.anatomy import AnatomyParams  # noqa: E402
-from hysteroguide.datasets import load_demos  # noqa: E402
+from hysteroguide.datasets import DatasetError, load_demos  # noqa: E402
 from hysteroguide.evaluation.defaults import default_policy_path  # noqa: E402
 from hysteroguide.experts.generate import default_demos_root  # noqa: E402
-from hysteroguide.instructor import ExpertCohort, Instructor, InstructorConfig, replay  # noqa: E402
+from hysteroguide.instructor import CohortError, ExpertCohort, Instructor, InstructorConfig, replay  # noqa: E402
 from hysteroguide.instructor.cues import MESSAGES  # noqa: E402
 
 MESSAGE_KEYS = tuple(MESSAGES)
@@ -45,17 +45,19 @@ def _fail(message: str) -> None:
     sys.exit(2)
 
 
-def _settings(specs: list[str]) -> list[tuple[str, float | None]]:
-    fields = {f.name: f for f in dataclasses.fields(InstructorConfig)}
-    out: list[tuple[str, float | None]] = [("default", None)]
+def _settings(specs: list[str]) -> list[tuple[str, float | None, InstructorConfig]]:
+    """(parameter, value, config) of every setting, the default first; a bad --vary exits 2 before any work."""
+    fields = {f.name for f in dataclasses.fields(InstructorConfig)}
+    out: list[tuple[str, float | None, InstructorConfig]] = [("default", None, InstructorConfig())]
     for spec in specs:
         name, _, values = spec.partition("=")
         if name not in fields:
             _fail(f"--vary {spec!r}: {name!r} is not a field of InstructorConfig")
         try:
-            out += [(name, float(v)) for v in values.split(",")]
-        except ValueError:
-            _fail(f"--vary {spec!r}: the values must be comma-separated numbers")
+            out += [(name, float(v), InstructorConfig(**{name: float(v)})) for v in values.split(",")]
+        except ValueError as exc:
+            _fail(f"--vary {spec!r}: {exc}" if "InstructorConfig" in str(exc)
+                  else f"--vary {spec!r}: the values must be comma-separated numbers")
     return out
 
 
@@ -77,13 +79,15 @@ def main() -> None:
     if not Path(policy_path).is_file():
         _fail(f"{policy_path}: no policy file (train one, or run 'hysteroguide instructor evaluate' once)")
     agent = load_policy(policy_path)
-    cohort = ExpertCohort.from_demos(experts)
-    episodes = list(load_demos(experts))
+    try:
+        cohort = ExpertCohort.from_demos(experts)
+        episodes = list(load_demos(experts))
+    except (CohortError, DatasetError) as exc:
+        _fail(f"--experts {experts}: {exc}")
     rows = []
     print(f"expert trials: {len(episodes)} ({experts}); agent {policy_path}")
     print(f"{'setting':>24} " + " ".join(f"{k:>20}" for k in MESSAGE_KEYS) + "  (median / mean / max a trial)")
-    for name, value in settings:
-        config = InstructorConfig() if value is None else InstructorConfig(**{name: value})
+    for name, value, config in settings:
         coach = Instructor(agent, cohort, config)
         t0 = time.perf_counter()
         counts = [Counter(s.key for s in replay(coach, ep.observations, ep.actions)) for ep in episodes]

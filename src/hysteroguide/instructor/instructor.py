@@ -50,6 +50,11 @@ from .cues import DirectionCue, DirectionFilter, ForceZone, Message, MessageBoar
 from .reference import FEATURES, WindowRate, step_features
 
 
+def _since(since: float | None, holds: bool, t: float) -> float | None:
+    """When a condition that holds now began (``t`` if it starts now), or None when it does not hold."""
+    return (t if since is None else since) if holds else None
+
+
 def window_score(exceed: list[dict[str, float]], config: InstructorConfig) -> tuple[float, str, str | None]:
     """Score 0-100 of a window of steps' exceedances, its band, and the feature that lowered it most."""
     score = float(np.mean([100.0 * (1.0 - max(e.values())) for e in exceed]))
@@ -156,7 +161,7 @@ class Instructor:
                 slow_rule = (f"advancing {advance:.1f} mm/s > experts' P{c.slow_os_percentile:g} {p_os:.1f} mm/s "
                              "at the internal os")
         # bandwidth: said only once the condition has held for slow_dwell_s (as amber after its dwell)
-        self._fast_since = (t if self._fast_since is None else self._fast_since) if slow_rule else None
+        self._fast_since = _since(self._fast_since, slow_rule is not None, t)
         if slow_rule and t - self._fast_since >= c.slow_dwell_s - 1e-9:
             fired.append(("slow_down", f"{slow_rule}, for {t - self._fast_since:.1f} s"))
         idle_s = 0.0 if self._idle_since is None else t - self._idle_since
@@ -193,14 +198,8 @@ class Instructor:
         depth = f["depth_mm"]
         f["advance_mm_s"] = self._advance.update(t, depth)
         f["force_rise_n_s"] = self._force_rise.update(t, force)
-        if f["speed_mm_s"] < IDLE_SPEED_THRESHOLD_M_S * 1e3:
-            self._idle_since = t if self._idle_since is None else self._idle_since
-        else:
-            self._idle_since = None
-        if abs(f["advance_mm_s"]) < IDLE_SPEED_THRESHOLD_M_S * 1e3:
-            self._held_since = t if self._held_since is None else self._held_since
-        else:
-            self._held_since = None
+        self._idle_since = _since(self._idle_since, f["speed_mm_s"] < IDLE_SPEED_THRESHOLD_M_S * 1e3, t)
+        self._held_since = _since(self._held_since, abs(f["advance_mm_s"]) < IDLE_SPEED_THRESHOLD_M_S * 1e3, t)
         green_max = ref.quantile("force_n", depth, c.green_percentile)
         zone = self.zone.update(t, force, green_max)
         agent = np.asarray(self.policy(o.astype(np.float32)), dtype=np.float64).reshape(-1)

@@ -57,8 +57,9 @@ def _heading_deg(anatomy: Anatomy, s: np.ndarray, axis: np.ndarray) -> np.ndarra
 
 
 class WindowRate:
-    """The rate of change of a series over the last ``window_s``: (newest - oldest) / their time apart, from
-    samples at most ``window_s`` old (0 until there are two samples)."""
+    """The rate of change of a series over the last ``window_s``: (newest - reference) / their time apart, the
+    reference being the newest sample at least ``window_s`` older than the newest (the oldest while none is);
+    0 until there are two samples."""
 
     def __init__(self, window_s: float = RULE_WINDOW_S) -> None:
         self.window_s = float(window_s)
