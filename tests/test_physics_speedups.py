@@ -165,3 +165,84 @@ def test_the_scripted_passage_is_the_one_of_the_solver_before_the_speed_ups():
     np.testing.assert_allclose(rec.force_n, ref["force_n"], rtol=0, atol=1e-9)  # N (peak ~1.9 N)
     np.testing.assert_allclose(rec.tip_m, ref["tip_m"], rtol=0, atol=1e-12)  # m
     np.testing.assert_allclose(sim.fem.x, ref["final_nodes_m"], rtol=0, atol=1e-12)  # m
+
+
+def _dense_block_gauss_seidel(W, b, mu, lam, max_sweeps, tol):
+    """The frictional projected block Gauss-Seidel on an assembled W (the kernel before the factored solve)."""
+    u = W @ lam + b
+    for sweep in range(1, max_sweeps + 1):
+        change, scale = 0.0, 1e-12
+        for i in range(len(b) // 3):
+            r = slice(3 * i, 3 * i + 3)
+            old = lam[r].copy()
+            n_new = max(old[0] - u[3 * i] / W[3 * i, 3 * i], 0.0)
+            g = u[3 * i + 1:3 * i + 3] + (n_new - old[0]) * W[3 * i + 1:3 * i + 3, 3 * i]
+            t = old[1:] - np.linalg.solve(W[3 * i + 1:3 * i + 3, 3 * i + 1:3 * i + 3], g)
+            mag = float(np.hypot(*t))
+            if mag > mu * n_new:
+                t = t * (mu * n_new / mag) if mag > 0.0 else np.zeros(2)
+            d = np.array([n_new, *t]) - old
+            if d.any():
+                u += W[:, r] @ d
+                lam[r] = old + d
+            change, scale = max(change, float(np.abs(d).max())), max(scale, n_new)
+        if change <= tol * scale:
+            return sweep
+    return max_sweeps
+
+
+def test_the_factored_contact_solve_is_block_gauss_seidel_on_the_assembled_operator(small_anatomy, monkeypatch):
+    """The contact solve never forms the Delassus operator W = dt G A^-1 G^T + (scope term) and evaluates only
+    the normal row of a free, separating candidate. Its multipliers and sweep counts are those of the block
+    Gauss-Seidel on W assembled here from the rows' nodes, weights, frames and levers and the A^-1 rows, with
+    the same warm starts and right-hand sides, at contact steps of a scripted passage (with and without
+    friction: the projection pass has none)."""
+    from hysteroguide.physics import ScriptedInsertion
+    from hysteroguide.physics import _contact_kernels as ck
+
+    sim = FemTissueSim(small_anatomy)
+    contact = sim.contact
+    calls: list[dict] = []
+    real_rows, real_pgs = ck.contact_rows, ck.pgs_friction
+
+    def rows(cnodes, cw, *args):
+        out = real_rows(cnodes, cw, *args)
+        calls.append({"nodes": cnodes.copy(), "weights": cw.copy(), "frames": out[0].copy(), "levers": out[1].copy(),
+                      "inv_mass": args[-4], "inv_inertia": args[-3], "dt": args[-2]})
+        return out
+
+    def pgs(C, local, nodes, js, gidx, gcoef, cnt, b, dt, mu, lam, max_sweeps, tol):
+        calls[-1].update(b=b.copy(), mu=mu, lam0=lam.copy(), max_sweeps=max_sweeps, tol=tol)
+        sweeps = real_pgs(C, local, nodes, js, gidx, gcoef, cnt, b, dt, mu, lam, max_sweeps, tol)
+        calls[-1].update(lam=lam.copy(), sweeps=sweeps)
+        return sweeps
+
+    monkeypatch.setattr(ck, "contact_rows", rows)
+    monkeypatch.setattr(ck, "pgs_friction", pgs)
+    script = ScriptedInsertion(small_anatomy, speed_m_s=8e-3)
+    sim.reset(script.initial_pose())
+    while sim.time_s < 2.5:
+        sim.step(script.pose(sim.time_s))
+    solved = [c for c in calls if (c["lam"][0::3] > 0).any()]
+    assert len(solved) > 50
+    n3 = 3 * len(sim.fem.rest)
+    checked = {"friction": 0, "frictionless": 0}
+    for c in solved[:: max(1, len(solved) // 30)]:
+        k = len(c["b"])
+        g = np.zeros((k, n3))  # G: row (i, a) = frames[i, a] at each of the row's nodes, times its weight
+        for i in range(k // 3):
+            for node, w in zip(c["nodes"][i], c["weights"][i], strict=True):
+                if w != 0.0:
+                    g[3 * i:3 * i + 3, 3 * node:3 * node + 3] += w * c["frames"][i]
+        used = np.flatnonzero(np.abs(g).sum(axis=0))
+        rows_of = 3 * contact._local[used // 3] + used % 3  # those DOFs' rows of the precomputed A^-1
+        a_inv = contact.compliance[np.ix_(rows_of, used)]
+        e = c["frames"].reshape(k, 3)
+        q = np.cross(np.repeat(c["levers"], 3, axis=0), e)
+        W = c["dt"] * (g[:, used] @ a_inv @ g[:, used].T + c["inv_mass"] * e @ e.T + c["inv_inertia"] * q @ q.T)
+        lam = c["lam0"].copy()
+        sweeps = _dense_block_gauss_seidel(W, c["b"], c["mu"], lam, c["max_sweeps"], c["tol"])
+        np.testing.assert_allclose(c["lam"], lam, rtol=0, atol=1e-9 * np.abs(lam).max())
+        assert c["sweeps"] == sweeps
+        checked["friction" if c["mu"] > 0 else "frictionless"] += 1
+    assert checked["friction"] >= 10

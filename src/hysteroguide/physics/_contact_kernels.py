@@ -1,6 +1,6 @@
-"""numba kernels of the scope contact's solve: the rows of the candidate features, the Delassus operator, the
-frictional projected Gauss-Seidel and the tissue's response (hot loops only; no Python objects). Detection is
-:mod:`._detect_kernels`.
+"""numba kernels of the scope contact's solve: the rows of the candidate features, the frictional projected
+Gauss-Seidel on the Delassus operator (left factored, never formed) and the tissue's response (hot loops only;
+no Python objects). Detection is :mod:`._detect_kernels`.
 """
 
 from __future__ import annotations
@@ -52,18 +52,19 @@ def gather_rows(cand, points, gap, close_t, edges, tris, edge_s, face_b, vertex_
 
 
 @njit(cache=_CACHE, fastmath=True, error_model="numpy")
-def assemble_contact(cnodes, cw, cpoint, ct, cgap, centre, axis, radius, local, C, v_nodes, v_scope, w_scope,
-                     inv_mass, inv_inertia, dt, slot, wbuf):
-    """Rows of the contact problem u = W lam + b for the candidate features (from :func:`gather_rows`).
+def contact_rows(cnodes, cw, cpoint, ct, cgap, centre, axis, radius, v_nodes, v_scope, w_scope, inv_mass,
+                 inv_inertia, dt, slot):
+    """Rows of the contact problem u = W lam + b for the candidate features (from :func:`gather_rows`), without
+    forming W.
 
     Per candidate: frame rows (normal out of the scope, shaft tangent, circumferential tangent), the lever of
     the contact point about the scope reference point, and the relative velocity (tissue minus scope) of the
-    unconstrained step, the normal row also carrying gap/dt. W = dt (G A^-1 G^T + G_s M_s^-1 G_s^T) with A^-1
-    read from the precomputed compliance rows C = A^-1[contact DOFs, all DOFs] (3nc x 3N; ``local`` maps a node to
-    its block of rows; A^-1 is symmetric, so C[local j, node i] is the (i, j) block). ``slot``
-    is a scratch array (N,) of -1, restored on return. W is a view of ``wbuf`` (at least (3k)^2 floats; kept
-    by the caller across steps: a fresh 30 MB W per step of a ram cost more in page faults than its arithmetic),
-    valid until the next call.
+    unconstrained step, the normal row also carrying gap/dt. W = dt G A^-1 G^T + Js Js^T is left factored:
+    ``nodes`` are the tissue nodes the rows touch (ascending); G's row r = 3i + a has ``cnt[i]`` entries,
+    ``gcoef[r, :cnt[i]]`` at the involved-DOF indices ``gidx[i, :cnt[i]]`` (3 x node slot + axis; the weight of
+    each node times the row's direction); ``Js`` (3k x 6) holds the scope's rows scaled so that
+    Js Js^T = dt (e_r . e_c / m + q_r . q_c / J), q the lever cross the row direction. ``slot`` is a scratch
+    array (N,) of -1, restored on return.
     """
     k = cnodes.shape[0]
     frames = np.empty((k, 3, 3))
@@ -80,7 +81,8 @@ def assemble_contact(cnodes, cw, cpoint, ct, cgap, centre, axis, radius, local, 
                 slot[nd] = ns
                 nodes[ns] = nd
                 ns += 1
-    nodes[:ns].sort()  # ascending: the compliance block below is read in memory order
+    nodes = nodes[:ns].copy()
+    nodes.sort()  # ascending: the compliance rows are read in memory order
     for s in range(ns):
         slot[nodes[s]] = s
     for i in range(k):
@@ -126,11 +128,46 @@ def assemble_contact(cnodes, cw, cpoint, ct, cgap, centre, axis, radius, local, 
         for a in range(3):
             b[3 * i + a] = frames[i, a, 0] * ux + frames[i, a, 1] * uy + frames[i, a, 2] * uz
         b[3 * i] += cgap[i] / dt
-    # A^-1 among the involved nodes, gathered once into a compact block Cs (3ns x 3ns; issue 16: reading the
-    # 37 MB compliance rows in the loops below jumped between pages at every access)
-    m3 = 3 * ns
-    Cs = np.empty((m3, m3))
+    cnt = np.zeros(k, dtype=np.int64)
+    gidx = np.empty((k, 36), dtype=np.int64)
+    gcoef = np.empty((3 * k, 36))
+    Js = np.empty((3 * k, 6))
+    sm, sj = np.sqrt(dt * inv_mass), np.sqrt(dt * inv_inertia)
+    for i in range(k):
+        c = 0
+        for m in range(12):
+            w = cw[i, m]
+            if w != 0.0:
+                s3 = 3 * slot[cnodes[i, m]]
+                for d in range(3):
+                    gidx[i, c + d] = s3 + d
+                    for a in range(3):
+                        gcoef[3 * i + a, c + d] = w * frames[i, a, d]
+                c += 3
+        cnt[i] = c
+        rx, ry, rz = levers[i, 0], levers[i, 1], levers[i, 2]
+        for a in range(3):
+            ex, ey, ez = frames[i, a, 0], frames[i, a, 1], frames[i, a, 2]
+            r = 3 * i + a
+            Js[r, 0], Js[r, 1], Js[r, 2] = sm * ex, sm * ey, sm * ez
+            Js[r, 3], Js[r, 4], Js[r, 5] = sj * (ry * ez - rz * ey), sj * (rz * ex - rx * ez), sj * (rx * ey - ry * ex)
     for s in range(ns):
+        slot[nodes[s]] = -1
+    return frames, levers, b, Js, nodes, gidx, gcoef, cnt
+
+
+@njit(cache=_CACHE, fastmath=True, error_model="numpy")
+def _response_rows(i, C, local, nodes, Js, gidx, gcoef, cnt, dt, Cs, have, T, D):
+    """Candidate i's three rows of T = dt G A^-1 (3 x 3ns: the displacement of every involved DOF under each of
+    its unit multipliers) and its diagonal block D_i = W_ii, computed on first use. The A^-1 blocks among the
+    involved nodes are gathered from the compliance rows C = A^-1[contact DOFs, all DOFs] (3nc x 3N; ``local``
+    maps a node to its block of rows; A^-1 is symmetric) into ``Cs`` one node's rows at a time (``have``)."""
+    ns = nodes.shape[0]
+    m3 = 3 * ns
+    for c in range(0, cnt[i], 3):
+        s = gidx[i, c] // 3
+        if have[s]:
+            continue
         rb = 3 * local[nodes[s]]
         for a in range(3):
             src = rb + a
@@ -140,95 +177,73 @@ def assemble_contact(cnodes, cw, cpoint, ct, cgap, centre, axis, radius, local, 
                 Cs[dst, 3 * col] = C[src, cb]
                 Cs[dst, 3 * col + 1] = C[src, cb + 1]
                 Cs[dst, 3 * col + 2] = C[src, cb + 2]
-    # per candidate: its non-zero (node block, weight) pairs, and q = lever x e for each frame row (the scope's
-    # rotational row); then block row by block row (issue 16: T = G A^-1 is never stored, so a sustained ram with
-    # ~500 candidates runs in cache): P = sum_m w_m Cs[node_m block, :] (3 x 3ns), Ti = frames_i P, and for
-    # every j >= i the 3 x 3 block G3 = sum_m w_jm Ti[:, node_jm block] . frames_j^T + the scope's term
-    cnt = np.zeros(k, dtype=np.int64)
-    sl = np.empty((k, 12), dtype=np.int64)
-    wt = np.empty((k, 12))
-    q = np.empty((k, 3, 3))
-    for i in range(k):
-        c = 0
-        for m in range(12):
-            w = cw[i, m]
-            if w != 0.0:
-                sl[i, c] = 3 * slot[cnodes[i, m]]
-                wt[i, c] = w
-                c += 1
-        cnt[i] = c
-        rx, ry, rz = levers[i, 0], levers[i, 1], levers[i, 2]
-        for a in range(3):
-            ex, ey, ez = frames[i, a, 0], frames[i, a, 1], frames[i, a, 2]
-            q[i, a, 0], q[i, a, 1], q[i, a, 2] = ry * ez - rz * ey, rz * ex - rx * ez, rx * ey - ry * ex
-    n3 = 3 * k
-    # the scope's term dt (e_r . e_c / m + q_r . q_c / J) for every pair of rows, as one rank-6 product (BLAS)
-    Js = np.empty((n3, 6))
-    sm, sj = np.sqrt(dt * inv_mass), np.sqrt(dt * inv_inertia)
-    for i in range(k):
-        for a in range(3):
-            r = 3 * i + a
-            for d in range(3):
-                Js[r, d] = sm * frames[i, a, d]
-                Js[r, 3 + d] = sj * q[i, a, d]
-    W = wbuf[:n3 * n3].reshape((n3, n3))
-    np.dot(Js, Js.T, W)
-    P = np.empty((3, m3))
-    Ti = np.empty((3, m3))
-    for i in range(k):
-        P[:, :] = 0.0
-        for c in range(cnt[i]):
-            w = wt[i, c]
-            sb = sl[i, c]
-            for a in range(3):
-                for col in range(m3):
-                    P[a, col] += w * Cs[sb + a, col]
-        for a in range(3):
-            e0, e1, e2 = frames[i, a, 0], frames[i, a, 1], frames[i, a, 2]
+        have[s] = True
+    r0 = 3 * i
+    for a in range(3):
+        r = r0 + a
+        T[r, :] = 0.0
+        for c in range(cnt[i]):  # T_r = dt sum_c gcoef[r, c] Cs[gidx c, :] (Cs symmetric)
+            g = dt * gcoef[r, c]
+            src = gidx[i, c]
             for col in range(m3):
-                Ti[a, col] = dt * (e0 * P[0, col] + e1 * P[1, col] + e2 * P[2, col])
-        r0, r1, r2 = 3 * i, 3 * i + 1, 3 * i + 2
-        for j in range(i, k):
-            # the tissue displacement of candidate j's surface point under each of i's unit multipliers
-            g00 = g01 = g02 = g10 = g11 = g12 = g20 = g21 = g22 = 0.0
-            for c in range(cnt[j]):
-                w = wt[j, c]
-                s3 = sl[j, c]
-                g00 += w * Ti[0, s3]
-                g01 += w * Ti[0, s3 + 1]
-                g02 += w * Ti[0, s3 + 2]
-                g10 += w * Ti[1, s3]
-                g11 += w * Ti[1, s3 + 1]
-                g12 += w * Ti[1, s3 + 2]
-                g20 += w * Ti[2, s3]
-                g21 += w * Ti[2, s3 + 1]
-                g22 += w * Ti[2, s3 + 2]
-            for bb in range(3):
-                fx, fy, fz = frames[j, bb, 0], frames[j, bb, 1], frames[j, bb, 2]
-                col = 3 * j + bb
-                W[r0, col] += fx * g00 + fy * g01 + fz * g02
-                W[r1, col] += fx * g10 + fy * g11 + fz * g12
-                W[r2, col] += fx * g20 + fy * g21 + fz * g22
-    tile = 8  # the lower off-diagonal blocks from the upper, in tiles small enough for the TLB
-    for t0 in range(0, n3, tile):
-        for u0 in range(0, t0 + 1, tile):
-            for r in range(t0, min(t0 + tile, n3)):
-                lim = min(min(u0 + tile, r), 3 * (r // 3))  # below the row's own candidate block
-                for c in range(u0, lim):
-                    W[r, c] = W[c, r]
-    for s in range(ns):
-        slot[nodes[s]] = -1
-    return frames, levers, W, b
+                T[r, col] += g * Cs[src, col]
+    for a in range(3):  # D_i = T_i G_i^T + Js_i Js_i^T
+        r = r0 + a
+        for bb in range(3):
+            q = r0 + bb
+            acc = 0.0
+            for c in range(cnt[i]):
+                acc += gcoef[q, c] * T[r, gidx[i, c]]
+            for d in range(6):
+                acc += Js[r, d] * Js[q, d]
+            D[i, a, bb] = acc
 
 
 @njit(cache=_CACHE, fastmath=True, error_model="numpy")
-def pgs_friction(W, b, mu, lam, max_sweeps, tol):
-    """Projected block Gauss-Seidel on u = W lam + b: u_n >= 0 ⊥ lam_n >= 0, |lam_t| <= mu lam_n.
+def _row_velocity(i, r, Js, gidx, gcoef, cnt, z, y, b):
+    """u of row r (of candidate i) = b + G_r . z + Js_r . y."""
+    acc = b[r]
+    for c in range(cnt[i]):
+        acc += gcoef[r, c] * z[gidx[i, c]]
+    for d in range(6):
+        acc += Js[r, d] * y[d]
+    return acc
 
+
+@njit(cache=_CACHE, fastmath=True, error_model="numpy")
+def pgs_friction(C, local, nodes, Js, gidx, gcoef, cnt, b, dt, mu, lam, max_sweeps, tol):
+    """Projected block Gauss-Seidel on u = W lam + b: u_n >= 0 ⊥ lam_n >= 0, |lam_t| <= mu lam_n, with W left
+    factored (rows from :func:`contact_rows`).
+
+    W = G (T^T lam-space) + Js Js^T with T = dt G A^-1 among the involved nodes, so u = b + G z + Js y for
+    z = T^T lam (3ns) and y = Js^T lam (6), kept as multipliers change; a changed candidate costs 3 x 3ns, not a
+    row of the 3k x 3k W, and W is never formed. The contact set is a few of the candidates (4-12 of 60-600 in
+    a novice's passage), and a free candidate (lam = 0) whose normal row separates (u_n >= 0) stays free (its
+    projections give zero), so only its normal row is evaluated and its T rows are never computed.
+    Mathematically the block Gauss-Seidel on the assembled W (issue 16's kernel); tested against it.
     ``lam`` holds the warm start and is overwritten. Returns the number of sweeps used.
     """
     k = b.shape[0] // 3
-    u = W @ lam + b
+    ns = nodes.shape[0]
+    m3 = 3 * ns
+    Cs = np.empty((m3, m3))
+    have = np.zeros(ns, dtype=np.bool_)
+    T = np.empty((3 * k, m3))
+    D = np.empty((k, 3, 3))
+    ready = np.zeros(k, dtype=np.bool_)
+    z = np.zeros(m3)
+    y = np.zeros(6)
+    for i in range(k):
+        r0 = 3 * i
+        if lam[r0] != 0.0 or lam[r0 + 1] != 0.0 or lam[r0 + 2] != 0.0:
+            _response_rows(i, C, local, nodes, Js, gidx, gcoef, cnt, dt, Cs, have, T, D)
+            ready[i] = True
+            for a in range(3):
+                la = lam[r0 + a]
+                for col in range(m3):
+                    z[col] += T[r0 + a, col] * la
+                for d in range(6):
+                    y[d] += Js[r0 + a, d] * la
     sweeps = 0
     for sweep in range(max_sweeps):
         sweeps = sweep + 1
@@ -236,17 +251,21 @@ def pgs_friction(W, b, mu, lam, max_sweeps, tol):
         scale = 1e-12
         for i in range(k):
             r0, r1, r2 = 3 * i, 3 * i + 1, 3 * i + 2
-            # normal first (decoupled scalar), then the tangential pair, each projected
             old0, old1, old2 = lam[r0], lam[r1], lam[r2]
-            n_new = old0 - u[r0] / W[r0, r0]
+            u0 = _row_velocity(i, r0, Js, gidx, gcoef, cnt, z, y, b)
+            if old0 == 0.0 and old1 == 0.0 and old2 == 0.0 and u0 >= 0.0:
+                continue  # free and separating: stays free
+            if not ready[i]:
+                _response_rows(i, C, local, nodes, Js, gidx, gcoef, cnt, dt, Cs, have, T, D)
+                ready[i] = True
+            # normal first (decoupled scalar), then the tangential pair, each projected
+            n_new = old0 - u0 / D[i, 0, 0]
             if n_new < 0.0:
                 n_new = 0.0
             # tangential: block solve with the 2x2 tangent block
-            a11, a12, a21, a22 = W[r1, r1], W[r1, r2], W[r2, r1], W[r2, r2]
-            du0 = (n_new - old0) * W[r1, r0]
-            du1 = (n_new - old0) * W[r2, r0]
-            g1 = u[r1] + du0
-            g2 = u[r2] + du1
+            a11, a12, a21, a22 = D[i, 1, 1], D[i, 1, 2], D[i, 2, 1], D[i, 2, 2]
+            g1 = _row_velocity(i, r1, Js, gidx, gcoef, cnt, z, y, b) + (n_new - old0) * D[i, 1, 0]
+            g2 = _row_velocity(i, r2, Js, gidx, gcoef, cnt, z, y, b) + (n_new - old0) * D[i, 2, 0]
             det = a11 * a22 - a12 * a21
             t1 = old1 - (a22 * g1 - a12 * g2) / det
             t2 = old2 - (-a21 * g1 + a11 * g2) / det
@@ -261,8 +280,10 @@ def pgs_friction(W, b, mu, lam, max_sweeps, tol):
                     t2 = 0.0
             d0, d1, d2 = n_new - old0, t1 - old1, t2 - old2
             if d0 != 0.0 or d1 != 0.0 or d2 != 0.0:
-                for r in range(u.shape[0]):  # W is symmetric: its rows (contiguous) are its columns
-                    u[r] += W[r0, r] * d0 + W[r1, r] * d1 + W[r2, r] * d2
+                for col in range(m3):
+                    z[col] += T[r0, col] * d0 + T[r1, col] * d1 + T[r2, col] * d2
+                for d in range(6):
+                    y[d] += Js[r0, d] * d0 + Js[r1, d] * d1 + Js[r2, d] * d2
                 lam[r0], lam[r1], lam[r2] = n_new, t1, t2
             change = max(change, abs(d0), abs(d1), abs(d2))
             scale = max(scale, abs(n_new))

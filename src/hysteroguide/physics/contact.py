@@ -11,6 +11,9 @@ the implicit tissue matrix A factorised once, the compliance A^-1 of every node 
 precomputed, so the Delassus operator W = G A^-1 G^T + G_s M_s^-1 G_s^T (scope coupling included) is exact each
 step. The mixed complementarity problem u = dt W lam + b, 0 <= u_n ⊥ lam_n >= 0, |lam_t| <= mu lam_n (stick
 inside the cone) is solved by projected block Gauss-Seidel, warm-started per feature from the previous step.
+W is left factored (the kernel's ``pgs_friction``): u is kept as b + G z + J_s y with z = dt A^-1 G^T lam on the
+few nodes the rows touch, so a step costs the contact set's rows, not the (3k)^2 entries of W (k candidates:
+60-600 in a novice's passage, 4-12 of them in contact).
 
 Candidates cover the motion of a step: a feature is in the solve when its gap is below a margin plus twice
 what the scope surface beside it and the feature's own vertices moved in the last step (§5b).
@@ -35,7 +38,6 @@ DETECTION_CULL_M = 5e-3  # features farther than this beyond their vertices' rea
 TIP_CONE_COS = 0.5  # tip force: rows on the tip hemisphere within 60° of the axis (design §5e) [E]
 FRICTION_REFERENCE_SPEED_M_S = 5e-3  # v_ref of the optional mu(v) (tissue-viscoelasticity.md §4.2) [E]
 FRICTION_SPEED_CLIP = (0.5, 2.0)  # mu(v) stays within [0.5, 2] mu_ref (tissue-viscoelasticity.md §4.2) [E]
-WBUF_KEEP = 4 * 1024 * 1024  # floats (32 MB) of Delassus storage kept however few the rows [E]
 PGS_MAX_SWEEPS = 50
 PGS_TOLERANCE = 1e-4  # relative change of the multipliers: forces to ~1e-4 N (1e-5 with 150 sweeps gave
 # the same cohort medians to 4 digits and was 15 % slower)
@@ -121,7 +123,7 @@ class ScopeContact:
         self.contact_nodes = np.unique(self.vertex_nodes)
         self._local = np.full(len(fem.rest), -1, dtype=np.int64)
         self._local[self.contact_nodes] = np.arange(len(self.contact_nodes))
-        # A^-1 rows of the contact nodes (3nc x 3N, ~37 MB at paper scale): the Delassus operator reads its
+        # A^-1 rows of the contact nodes (3nc x 3N, ~37 MB at paper scale): the contact solve reads its
         # contact blocks, and the tissue's response to contact forces is a product with it instead of a second
         # sparse back-substitution per step (issue 16: 2.3 -> ~0.3 ms)
         self.compliance = fem.compliance_rows(self.contact_nodes)
@@ -130,7 +132,6 @@ class ScopeContact:
         self._warm = np.zeros((nf, 3))
         self._warm_ids = np.zeros(0, dtype=np.int64)
         self._slot = np.full(len(fem.rest), -1, dtype=np.int64)
-        self._wbuf = np.empty((3 * 128) ** 2)  # W's storage (1.2 MB: 128 candidates; grows in a ram)
         self.state = self._detect(fem.x, fem.v, np.zeros(3), np.array([1.0, 0.0, 0.0]))
         self._trial = self.state
 
@@ -238,15 +239,11 @@ class ScopeContact:
         s = self.surface
         nodes, w, pt, ct, cg = ck.gather_rows(cand, st.points, st.gap, st.close_t, s.edges, s.triangles,
                                               st.edge_s, st.face_b, self.vertex_nodes, self.weights)
-        need = (3 * len(cand)) ** 2
-        if len(self._wbuf) < need:  # the Delassus operator's storage, grown as needed and kept (see the kernel)
-            self._wbuf = np.empty(max(need, 2 * len(self._wbuf)))
-        elif len(self._wbuf) > WBUF_KEEP and need * 16 < len(self._wbuf):  # a ram's 100 MB is not kept after it
-            self._wbuf = np.empty(max(2 * need, WBUF_KEEP))
-        frames, levers, W, b = ck.assemble_contact(
-            nodes, w, pt, ct, cg, centre, axis, self.scope.radius_m, self._local, self.compliance, v_nodes,
-            v_scope, w_scope, 1.0 / mass_eff, 1.0 / inertia_eff, self.fem.dt, self._slot, self._wbuf)
-        sweeps = ck.pgs_friction(W, b, mu, lam, self.pgs_max_sweeps, self.pgs_tolerance)
+        frames, levers, b, js, rnodes, gidx, gcoef, cnt = ck.contact_rows(
+            nodes, w, pt, ct, cg, centre, axis, self.scope.radius_m, v_nodes, v_scope, w_scope, 1.0 / mass_eff,
+            1.0 / inertia_eff, self.fem.dt, self._slot)
+        sweeps = ck.pgs_friction(self.compliance, self._local, rnodes, js, gidx, gcoef, cnt, b, self.fem.dt, mu, lam,
+                                 self.pgs_max_sweeps, self.pgs_tolerance)
         return ContactSolution(cand, nodes, w, ct, frames, levers, lam.reshape(len(cand), 3), sweeps)
 
     def nodal_forces(self, sol: ContactSolution) -> np.ndarray:
