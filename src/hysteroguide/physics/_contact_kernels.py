@@ -8,10 +8,12 @@ from __future__ import annotations
 import numpy as np
 from numba import njit
 
-_CACHE = True  # error_model="numpy": a non-finite state gives NaN, reported as instability, not ZeroDivisionError
+_CACHE = True  # error_model="numpy": a non-finite state gives NaN, reported as instability, not ZeroDivisionError;
+# no fastmath (as the force pass and the solve): the same bits whether a helper is inlined or not, compiled afresh
+# or loaded from numba's cache (Ray's workers against the serial run; README, issue 16)
 
 
-@njit(cache=_CACHE, fastmath=True, error_model="numpy")
+@njit(cache=_CACHE, error_model="numpy")
 def gather_rows(cand, points, gap, close_t, edges, tris, edge_s, face_b, vertex_nodes, weights):
     """For each candidate feature: its surface point, axis parameter, gap, and up to 12 (node, weight) pairs
     (a vertex: the 4 of its tetrahedron; an edge: 2 x 4; a face: 3 x 4; unused slots have weight 0)."""
@@ -51,7 +53,7 @@ def gather_rows(cand, points, gap, close_t, edges, tris, edge_s, face_b, vertex_
     return nodes, w, pt, ct, cg
 
 
-@njit(cache=_CACHE, fastmath=True, error_model="numpy")
+@njit(cache=_CACHE, error_model="numpy")
 def contact_rows(cnodes, cw, cpoint, ct, cgap, centre, axis, radius, v_nodes, v_scope, w_scope, inv_mass,
                  inv_inertia, dt, slot):
     """Rows of the contact problem u = W lam + b for the candidate features (from :func:`gather_rows`), without
@@ -156,7 +158,7 @@ def contact_rows(cnodes, cw, cpoint, ct, cgap, centre, axis, radius, v_nodes, v_
     return frames, levers, b, Js, nodes, gidx, gcoef, cnt
 
 
-@njit(cache=_CACHE, fastmath=True, error_model="numpy")
+@njit(cache=_CACHE, error_model="numpy")
 def _response_rows(i, C, local, nodes, Js, gidx, gcoef, cnt, dt, Cs, have, T, D):
     """Candidate i's three rows of T = dt G A^-1 (3 x 3ns: the displacement of every involved DOF under each of
     its unit multipliers) and its diagonal block D_i = W_ii, computed on first use. The A^-1 blocks among the
@@ -199,7 +201,7 @@ def _response_rows(i, C, local, nodes, Js, gidx, gcoef, cnt, dt, Cs, have, T, D)
             D[i, a, bb] = acc
 
 
-@njit(cache=_CACHE, fastmath=True, error_model="numpy")
+@njit(cache=_CACHE, error_model="numpy")
 def _row_velocity(i, r, Js, gidx, gcoef, cnt, z, y, b):
     """u of row r (of candidate i) = b + G_r . z + Js_r . y."""
     acc = b[r]
@@ -210,7 +212,7 @@ def _row_velocity(i, r, Js, gidx, gcoef, cnt, z, y, b):
     return acc
 
 
-@njit(cache=_CACHE, fastmath=True, error_model="numpy")
+@njit(cache=_CACHE, error_model="numpy")
 def pgs_friction(C, local, nodes, Js, gidx, gcoef, cnt, b, dt, mu, lam, max_sweeps, tol):
     """Projected block Gauss-Seidel on u = W lam + b: u_n >= 0 ⊥ lam_n >= 0, |lam_t| <= mu lam_n, with W left
     factored (rows from :func:`contact_rows`).
@@ -292,7 +294,7 @@ def pgs_friction(C, local, nodes, Js, gidx, gcoef, cnt, b, dt, mu, lam, max_swee
     return sweeps
 
 
-@njit(cache=_CACHE, fastmath=True, error_model="numpy")
+@njit(cache=_CACHE, error_model="numpy")
 def scatter_forces(nodes, weights, forces, frames, out):
     """out[node] += weight * (frame^T lam) for every row's up to 12 (node, weight) pairs (out zeroed first)."""
     out[:, :] = 0.0
@@ -309,7 +311,7 @@ def scatter_forces(nodes, weights, forces, frames, out):
                 out[n, 2] += w * fz
 
 
-@njit(cache=_CACHE, fastmath=True, error_model="numpy")
+@njit(cache=_CACHE, error_model="numpy")
 def compliance_response(C, local, f, out):
     """out = A^-1 f for nodal forces ``f`` (N, 3) that are non-zero on contact nodes only: the sum of the rows of
     C = A^-1[contact DOFs, :] (A^-1 symmetric) weighted by the force components (out (3N,), zeroed first)."""
