@@ -2,10 +2,12 @@
 
     python benchmarks/physics_ab.py --before /path/to/old/checkout/src [--rounds 3] [--runs 2] [--json FILE]
 
-Two scenarios on the default (paper-scale) anatomy, each in a fresh process per tree and round (the trees
-alternate, so a machine whose speed drifts drifts for both): the scripted insertion to the cavity, and a straight
+Three scenarios on the default (paper-scale) anatomy, each in a fresh process per tree and round (the trees
+alternate, so a machine whose speed drifts drifts for both): the scripted insertion to the cavity, a straight
 ram along the approach axis at 30 mm/s into the bend (400 physics steps, or until 20 N), where the candidate rows
-grow to hundreds. Timed: ``sim.step`` alone, CPU time and wall time; the script's own geometry is not. Prints the
+grow to hundreds, and ``novice``: the first held-out novice of the default instructor study without cues (its
+whole attempt through the env, the study's workload: 60-600 candidates a step). Timed: ``sim.step`` alone, CPU
+time and wall time; the script's own geometry (and the novice's hand, the env) is not. Prints the
 median CPU ms per step of each tree and scenario, their ratio, and the peak force of each (the same physics gives
 the same force). ``--before`` is the ``src`` folder of another checkout (e.g. ``git worktree add /tmp/old REV``).
 """
@@ -50,7 +52,38 @@ def commands(limit):
             yield ScopePose.make(start + (k + 1) * 0.2e-3 * a, a)  # 30 mm/s at 150 Hz
 
 
+def run_novice(limit_s):
+    import dataclasses
+    from hysteroguide.envs.cervical_passage import CervicalPassageEnv
+    from hysteroguide.evaluation.instructor_study import StudyConfig
+    from hysteroguide.experts.novice import novice_config, run_novice_trial
+
+    env = CervicalPassageEnv(AnatomyParams(), config=dataclasses.replace(novice_config(), max_episode_time_s=limit_s))
+    _, style, seed = StudyConfig().novices()[0]
+    clock = {"cpu": 0.0, "wall": 0.0, "n": 0}
+    step = FemTissueSim.step
+
+    def timed(self, cmd):
+        c0, w0 = time.process_time(), time.perf_counter()
+        out = step(self, cmd)
+        clock["cpu"] += time.process_time() - c0
+        clock["wall"] += time.perf_counter() - w0
+        clock["n"] += 1
+        return out
+
+    FemTissueSim.step = timed
+    try:
+        traj = run_novice_trial(env, style, seed)
+    finally:
+        FemTissueSim.step = step
+    n = clock["n"]
+    return {"steps": n, "cpu_ms": 1e3 * clock["cpu"] / n, "wall_ms": 1e3 * clock["wall"] / n,
+            "peak_N": float(np.linalg.norm(traj.force_n, axis=1).max()), "outcome": traj.outcome}
+
+
 def run(limit=10**9):
+    if scenario == "novice":
+        return run_novice(300.0 if limit == 10**9 else 2.0)
     cpu = wall = peak = 0.0
     n = 0
     for cmd in commands(limit):
@@ -88,7 +121,7 @@ def main() -> int:
     ap.add_argument("--before", type=Path, required=True, help="the src folder of the other checkout")
     ap.add_argument("--rounds", type=int, default=3, help="alternations of the two trees (default 3)")
     ap.add_argument("--runs", type=int, default=2, help="timed runs per process (default 2)")
-    ap.add_argument("--scenarios", default="scripted,ram", help="comma-separated: scripted, ram")
+    ap.add_argument("--scenarios", default="scripted,ram,novice", help="comma-separated: scripted, ram, novice")
     ap.add_argument("--json", type=Path, help="write the results here")
     args = ap.parse_args()
     after = Path(__file__).resolve().parents[1] / "src"
@@ -97,8 +130,8 @@ def main() -> int:
               file=sys.stderr)
         return 2
     scenarios = args.scenarios.split(",")
-    if any(s not in ("scripted", "ram") for s in scenarios) or args.rounds < 1 or args.runs < 1:
-        print("error: --scenarios must be among scripted, ram; --rounds and --runs >= 1", file=sys.stderr)
+    if any(s not in ("scripted", "ram", "novice") for s in scenarios) or args.rounds < 1 or args.runs < 1:
+        print("error: --scenarios must be among scripted, ram, novice; --rounds and --runs >= 1", file=sys.stderr)
         return 2
     trees = {"before": args.before.resolve(), "after": after}
     rows: dict[str, dict[str, list[dict]]] = {s: {t: [] for t in trees} for s in scenarios}

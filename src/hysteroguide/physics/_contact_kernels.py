@@ -159,9 +159,10 @@ def contact_rows(cnodes, cw, cpoint, ct, cgap, centre, axis, radius, v_nodes, v_
 
 
 @njit(cache=_CACHE, error_model="numpy")
-def _response_rows(i, C, local, nodes, Js, gidx, gcoef, cnt, dt, Cs, have, T, D):
+def _response_rows(i, C, local, nodes, Js, gidx, gcoef, cnt, dt, Cs, have, T, D, t_max):
     """Candidate i's three rows of T = dt G A^-1 (3 x 3ns: the displacement of every involved DOF under each of
-    its unit multipliers) and its diagonal block D_i = W_ii, computed on first use. The A^-1 blocks among the
+    its unit multipliers), their largest magnitudes ``t_max`` and its diagonal block D_i = W_ii, computed on first
+    use. The A^-1 blocks among the
     involved nodes are gathered from the compliance rows C = A^-1[contact DOFs, all DOFs] (3nc x 3N; ``local``
     maps a node to its block of rows; A^-1 is symmetric) into ``Cs`` one node's rows at a time (``have``)."""
     ns = nodes.shape[0]
@@ -189,6 +190,9 @@ def _response_rows(i, C, local, nodes, Js, gidx, gcoef, cnt, dt, Cs, have, T, D)
             src = gidx[i, c]
             for col in range(m3):
                 T[r, col] += g * Cs[src, col]
+        t_max[r] = 0.0
+        for col in range(m3):
+            t_max[r] = max(t_max[r], abs(T[r, col]))
     for a in range(3):  # D_i = T_i G_i^T + Js_i Js_i^T
         r = r0 + a
         for bb in range(3):
@@ -221,7 +225,13 @@ def pgs_friction(C, local, nodes, Js, gidx, gcoef, cnt, b, dt, mu, lam, max_swee
     z = T^T lam (3ns) and y = Js^T lam (6), kept as multipliers change; a changed candidate costs 3 x 3ns, not a
     row of the 3k x 3k W, and W is never formed. The contact set is a few of the candidates (4-12 of 60-600 in
     a novice's passage), and a free candidate (lam = 0) whose normal row separates (u_n >= 0) stays free (its
-    projections give zero), so only its normal row is evaluated and its T rows are never computed.
+    projections give zero), so only its normal row is evaluated and its T rows are never computed. Nor is that
+    row evaluated again while it cannot have turned negative: since it was, u_n moved by at most
+    ||G_n||_1 (a sum of bounds of the largest change of z at each update since: sum_a |d_a| max |T_a|)
+    + ||Js_n||_1 (the same for y), and a candidate whose
+    last u_n exceeds that bound (x 1.01, plus 1e-10 of the magnitudes for rounding) is skipped -- the decision
+    the evaluation would have made, so the multipliers are the same bits (most solves of a novice's passage run
+    all 50 sweeps over hundreds of candidates, most of them millimetres away).
     Mathematically the block Gauss-Seidel on the assembled W (issue 16's kernel); tested against it.
     ``lam`` holds the warm start and is overwritten. Returns the number of sweeps used.
     """
@@ -233,12 +243,13 @@ def pgs_friction(C, local, nodes, Js, gidx, gcoef, cnt, b, dt, mu, lam, max_swee
     T = np.empty((3 * k, m3))
     D = np.empty((k, 3, 3))
     ready = np.zeros(k, dtype=np.bool_)
+    t_max = np.zeros(3 * k)
     z = np.zeros(m3)
     y = np.zeros(6)
     for i in range(k):
         r0 = 3 * i
         if lam[r0] != 0.0 or lam[r0 + 1] != 0.0 or lam[r0 + 2] != 0.0:
-            _response_rows(i, C, local, nodes, Js, gidx, gcoef, cnt, dt, Cs, have, T, D)
+            _response_rows(i, C, local, nodes, Js, gidx, gcoef, cnt, dt, Cs, have, T, D, t_max)
             ready[i] = True
             for a in range(3):
                 la = lam[r0 + a]
@@ -246,6 +257,29 @@ def pgs_friction(C, local, nodes, Js, gidx, gcoef, cnt, b, dt, mu, lam, max_swee
                     z[col] += T[r0 + a, col] * la
                 for d in range(6):
                     y[d] += Js[r0 + a, d] * la
+    # the separation bound of free candidates: ||G_n||_1, ||Js_n||_1, and the running sums of max |change| of z, y
+    gn1 = np.zeros(k)
+    jn1 = np.zeros(k)
+    js_max = np.zeros(3 * k)
+    for i in range(k):
+        for c in range(cnt[i]):
+            gn1[i] += abs(gcoef[3 * i, c])
+        for d in range(6):
+            jn1[i] += abs(Js[3 * i, d])
+            for a in range(3):
+                js_max[3 * i + a] = max(js_max[3 * i + a], abs(Js[3 * i + a, d]))
+    z_mag = 0.0
+    for col in range(m3):
+        z_mag = max(z_mag, abs(z[col]))
+    y_mag = 0.0
+    for d in range(6):
+        y_mag = max(y_mag, abs(y[d]))
+    dz_sum = 0.0
+    dy_sum = 0.0
+    known = np.zeros(k, dtype=np.bool_)
+    last_u = np.empty(k)
+    last_dz = np.empty(k)
+    last_dy = np.empty(k)
     sweeps = 0
     for sweep in range(max_sweeps):
         sweeps = sweep + 1
@@ -254,11 +288,20 @@ def pgs_friction(C, local, nodes, Js, gidx, gcoef, cnt, b, dt, mu, lam, max_swee
         for i in range(k):
             r0, r1, r2 = 3 * i, 3 * i + 1, 3 * i + 2
             old0, old1, old2 = lam[r0], lam[r1], lam[r2]
+            free = old0 == 0.0 and old1 == 0.0 and old2 == 0.0
+            if free and known[i]:
+                drift = gn1[i] * (dz_sum - last_dz[i]) + jn1[i] * (dy_sum - last_dy[i])
+                rounding = 1e-10 * (abs(b[r0]) + gn1[i] * (z_mag + dz_sum) + jn1[i] * (y_mag + dy_sum))
+                if last_u[i] > 1.01 * drift + rounding:
+                    continue  # cannot have reached u_n < 0 since it was evaluated: stays free
             u0 = _row_velocity(i, r0, Js, gidx, gcoef, cnt, z, y, b)
-            if old0 == 0.0 and old1 == 0.0 and old2 == 0.0 and u0 >= 0.0:
-                continue  # free and separating: stays free
+            if free and u0 >= 0.0:
+                known[i] = True  # free and separating: stays free
+                last_u[i], last_dz[i], last_dy[i] = u0, dz_sum, dy_sum
+                continue
+            known[i] = False
             if not ready[i]:
-                _response_rows(i, C, local, nodes, Js, gidx, gcoef, cnt, dt, Cs, have, T, D)
+                _response_rows(i, C, local, nodes, Js, gidx, gcoef, cnt, dt, Cs, have, T, D, t_max)
                 ready[i] = True
             # normal first (decoupled scalar), then the tangential pair, each projected
             n_new = old0 - u0 / D[i, 0, 0]
@@ -286,6 +329,9 @@ def pgs_friction(C, local, nodes, Js, gidx, gcoef, cnt, b, dt, mu, lam, max_swee
                     z[col] += T[r0, col] * d0 + T[r1, col] * d1 + T[r2, col] * d2
                 for d in range(6):
                     y[d] += Js[r0, d] * d0 + Js[r1, d] * d1 + Js[r2, d] * d2
+                # bounds of max |change| of z and y (rows' largest entries: the z loop stays a plain update)
+                dz_sum += abs(d0) * t_max[r0] + abs(d1) * t_max[r1] + abs(d2) * t_max[r2]
+                dy_sum += abs(d0) * js_max[r0] + abs(d1) * js_max[r1] + abs(d2) * js_max[r2]
                 lam[r0], lam[r1], lam[r2] = n_new, t1, t2
             change = max(change, abs(d0), abs(d1), abs(d2))
             scale = max(scale, abs(n_new))
