@@ -212,7 +212,8 @@ def test_the_factored_contact_solve_is_block_gauss_seidel_on_the_assembled_opera
         return out
 
     def pgs(C, local, nodes, js, gidx, gcoef, cnt, b, dt, mu, lam, max_sweeps, tol):
-        calls[-1].update(b=b.copy(), mu=mu, lam0=lam.copy(), max_sweeps=max_sweeps, tol=tol)
+        calls[-1].update(b=b.copy(), mu=mu, lam0=lam.copy(), max_sweeps=max_sweeps, tol=tol,
+                         factored=(nodes, js, gidx, gcoef, cnt))
         sweeps = real_pgs(C, local, nodes, js, gidx, gcoef, cnt, b, dt, mu, lam, max_sweeps, tol)
         calls[-1].update(lam=lam.copy(), sweeps=sweeps)
         return sweeps
@@ -227,6 +228,7 @@ def test_the_factored_contact_solve_is_block_gauss_seidel_on_the_assembled_opera
     assert len(solved) > 50
     n3 = 3 * len(sim.fem.rest)
     checked = {"friction": 0, "frictionless": 0}
+    woken = 0
     for c in solved[:: max(1, len(solved) // 30)]:
         k = len(c["b"])
         g = np.zeros((k, n3))  # G: row (i, a) = frames[i, a] at each of the row's nodes, times its weight
@@ -245,4 +247,18 @@ def test_the_factored_contact_solve_is_block_gauss_seidel_on_the_assembled_opera
         np.testing.assert_allclose(c["lam"], lam, rtol=0, atol=1e-9 * np.abs(lam).max())
         assert c["sweeps"] == sweeps
         checked["friction" if c["mu"] > 0 else "frictionless"] += 1
+        # a harder right-hand side for the skipping of free candidates: every normal row separating a little but
+        # the last one, driven in hard; its impulse moves the scope (and the tissue) onto candidates that had
+        # separated when they were visited, so they must be evaluated again
+        b = c["b"].copy()
+        b[0::3] = 1e-4
+        b[-3] = -50 * np.abs(c["b"][0::3]).max()
+        lam = np.zeros(k)
+        sweeps = _dense_block_gauss_seidel(W, b, c["mu"], lam, c["max_sweeps"], c["tol"])
+        mine = np.zeros(k)
+        assert real_pgs(contact.compliance, contact._local, *c["factored"], b, c["dt"], c["mu"], mine,
+                        c["max_sweeps"], c["tol"]) == sweeps
+        np.testing.assert_allclose(mine, lam, rtol=0, atol=1e-9 * np.abs(lam).max())
+        woken += int((lam[0:-3:3] > 0).sum())
     assert checked["friction"] >= 10
+    assert woken > 0  # some candidates were free and separating first, and in contact at the end
