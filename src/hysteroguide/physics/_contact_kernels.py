@@ -221,17 +221,16 @@ def pgs_friction(C, local, nodes, Js, gidx, gcoef, cnt, b, dt, mu, lam, max_swee
     """Projected block Gauss-Seidel on u = W lam + b: u_n >= 0 ⊥ lam_n >= 0, |lam_t| <= mu lam_n, with W left
     factored (rows from :func:`contact_rows`).
 
-    W = G (T^T lam-space) + Js Js^T with T = dt G A^-1 among the involved nodes, so u = b + G z + Js y for
-    z = T^T lam (3ns) and y = Js^T lam (6), kept as multipliers change; a changed candidate costs 3 x 3ns, not a
-    row of the 3k x 3k W, and W is never formed. The contact set is a few of the candidates (4-12 of 60-600 in
-    a novice's passage), and a free candidate (lam = 0) whose normal row separates (u_n >= 0) stays free (its
-    projections give zero), so only its normal row is evaluated and its T rows are never computed. Nor is that
-    row evaluated again while it cannot have turned negative: since it was, u_n moved by at most
-    ||G_n||_1 (a sum of bounds of the largest change of z at each update since: sum_a |d_a| max |T_a|)
-    + ||Js_n||_1 (the same for y), and a candidate whose
-    last u_n exceeds that bound (x 1.01, plus 1e-10 of the magnitudes for rounding) is skipped -- the decision
-    the evaluation would have made, so the multipliers are the same bits (most solves of a novice's passage run
-    all 50 sweeps over hundreds of candidates, most of them millimetres away).
+    W = G T^T + Js Js^T with T = dt G A^-1 among the involved nodes, so u = b + G z + Js y for z = T^T lam (3ns)
+    and y = Js^T lam (6), kept as the multipliers change: a changed candidate costs 3 x 3ns, not a row of the
+    3k x 3k W, and W is never formed. The contact set is a few of the candidates (3-13 of 60-640 in a novice's
+    passage). A free candidate (lam = 0) whose normal row separates (u_n >= 0) stays free (its projections give
+    zero), so only its normal row is evaluated and its T rows are never computed. Nor is that row evaluated
+    again while it cannot have turned negative: since it was, u_n moved by at most ||G_n||_1 times the sum, over
+    the updates since, of a bound of z's largest change (sum_a |d_a| max |T_a|), plus the same for y and Js_n. A
+    candidate whose last u_n exceeds that drift (x 1.01, plus 1e-10 of the magnitudes for rounding) is skipped:
+    the decision the evaluation would have made, so the multipliers are the same bits (most solves of a novice's
+    passage run all 50 sweeps over hundreds of candidates, most of them far from contact).
     Mathematically the block Gauss-Seidel on the assembled W (issue 16's kernel); tested against it.
     ``lam`` holds the warm start and is overwritten. Returns the number of sweeps used.
     """
