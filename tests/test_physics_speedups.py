@@ -195,8 +195,8 @@ def test_the_factored_contact_solve_is_block_gauss_seidel_on_the_assembled_opera
     """The contact solve never forms the Delassus operator W = dt G A^-1 G^T + (scope term) and evaluates only
     the normal row of a free, separating candidate. Its multipliers and sweep counts are those of the block
     Gauss-Seidel on W assembled here from the rows' nodes, weights, frames and levers and the A^-1 rows, with
-    the same warm starts and right-hand sides, at contact steps of a scripted passage (with and without
-    friction: the projection pass has none)."""
+    the same warm starts and right-hand sides, at contact steps of a scripted passage (all with friction: the
+    frictionless projection pass does not fire in it)."""
     from hysteroguide.physics import ScriptedInsertion
     from hysteroguide.physics import _contact_kernels as ck
 
@@ -227,8 +227,7 @@ def test_the_factored_contact_solve_is_block_gauss_seidel_on_the_assembled_opera
     solved = [c for c in calls if (c["lam"][0::3] > 0).any()]
     assert len(solved) > 50
     n3 = 3 * len(sim.fem.rest)
-    checked = {"friction": 0, "frictionless": 0}
-    woken = 0
+    checked = woken = 0
     for c in solved[:: max(1, len(solved) // 30)]:
         k = len(c["b"])
         g = np.zeros((k, n3))  # G: row (i, a) = frames[i, a] at each of the row's nodes, times its weight
@@ -246,7 +245,7 @@ def test_the_factored_contact_solve_is_block_gauss_seidel_on_the_assembled_opera
         sweeps = _dense_block_gauss_seidel(W, c["b"], c["mu"], lam, c["max_sweeps"], c["tol"])
         np.testing.assert_allclose(c["lam"], lam, rtol=0, atol=1e-9 * np.abs(lam).max())
         assert c["sweeps"] == sweeps
-        checked["friction" if c["mu"] > 0 else "frictionless"] += 1
+        checked += 1
         # a harder right-hand side for the skipping of free candidates: every normal row separating a little but
         # the last one, driven in hard; its impulse moves the scope (and the tissue) onto candidates that had
         # separated when they were visited, so they must be evaluated again
@@ -260,5 +259,5 @@ def test_the_factored_contact_solve_is_block_gauss_seidel_on_the_assembled_opera
                         c["max_sweeps"], c["tol"]) == sweeps
         np.testing.assert_allclose(mine, lam, rtol=0, atol=1e-9 * np.abs(lam).max())
         woken += int((lam[0:-3:3] > 0).sum())
-    assert checked["friction"] >= 10
+    assert checked >= 10
     assert woken > 0  # some candidates were free and separating first, and in contact at the end

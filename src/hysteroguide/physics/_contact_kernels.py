@@ -162,9 +162,9 @@ def contact_rows(cnodes, cw, cpoint, ct, cgap, centre, axis, radius, v_nodes, v_
 def _response_rows(i, C, local, nodes, Js, gidx, gcoef, cnt, dt, Cs, have, T, D, t_max):
     """Candidate i's three rows of T = dt G A^-1 (3 x 3ns: the displacement of every involved DOF under each of
     its unit multipliers), their largest magnitudes ``t_max`` and its diagonal block D_i = W_ii, computed on first
-    use. The A^-1 blocks among the
-    involved nodes are gathered from the compliance rows C = A^-1[contact DOFs, all DOFs] (3nc x 3N; ``local``
-    maps a node to its block of rows; A^-1 is symmetric) into ``Cs`` one node's rows at a time (``have``)."""
+    use. The A^-1 blocks among the involved nodes are gathered from the compliance rows C = A^-1[contact DOFs,
+    all DOFs] (3nc x 3N; ``local`` maps a node to its block of rows; A^-1 is symmetric) into ``Cs``, one node's
+    rows at a time (``have``)."""
     ns = nodes.shape[0]
     m3 = 3 * ns
     for c in range(0, cnt[i], 3):

@@ -13,7 +13,7 @@ step. The mixed complementarity problem u = dt W lam + b, 0 <= u_n ⊥ lam_n >= 
 inside the cone) is solved by projected block Gauss-Seidel, warm-started per feature from the previous step.
 W is left factored (the kernel's ``pgs_friction``): u is kept as b + G z + J_s y with z = dt A^-1 G^T lam on the
 few nodes the rows touch, so a step costs the contact set's rows, not the (3k)^2 entries of W (k candidates:
-60-600 in a novice's passage, 4-12 of them in contact).
+60-640 in a novice's passage, 3-13 of them in contact).
 
 Candidates cover the motion of a step: a feature is in the solve when its gap is below a margin plus twice
 what the scope surface beside it and the feature's own vertices moved in the last step (§5b).
