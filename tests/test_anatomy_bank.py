@@ -294,9 +294,16 @@ def test_training_over_a_bank_split_draws_its_anatomies(tmp_path, small_params, 
     seen = set()
     for seed in range(8):
         env.reset(seed=seed)
-        assert env.unwrapped.anatomy.params in bank
-        seen.add(env.unwrapped.anatomy.params.flexion_angle_deg)
+        u = env.unwrapped
+        assert u.anatomy.params in bank
+        assert bank[u.anatomy_choice] == u.anatomy.params  # the drawn choice is named
+        env.step(np.zeros(5, dtype=np.float32))
+        assert u.current_trajectory().metadata["anatomy_choice"] == u.anatomy_choice
+        seen.add(u.anatomy.params.flexion_angle_deg)
     assert len(seen) == 2
+    rows = [json.loads(line) for line in (out / "metrics.jsonl").read_text().splitlines()]
+    trained = [row for row in rows if row.get("phase") != "pretrain"]
+    assert len(trained) == 1 and trained[0]["rollout/anatomy"] in (0, 1)  # which anatomy each episode was on
     r = CliRunner().invoke(app, ["train", "--anatomies", "test", "--out", str(tmp_path / "x"), "--demos", str(root),
                                  *COARSE])
     assert r.exit_code == 2 and "not built yet" in r.output and not (tmp_path / "x").exists()
@@ -324,6 +331,10 @@ def test_training_over_a_bank_split_draws_its_anatomies(tmp_path, small_params, 
         p.flexion_angle_deg for p in bank]
     assert sum(b["n_anatomies"] for b in summary["per_stratum"].values()) == 2
     assert summary["overall"]["n_trials"] == 2 and (ev / "anatomy_001" / "episodes.json").is_file()
+    for row in summary["per_anatomy"]:  # how each anatomy's episodes ended, and where along the path
+        assert sum(row["outcomes"].values()) == 1 and row["n_checkpoints"] == small_params.n_checkpoints
+        assert len(row["checkpoints_reached"]) == 1 and 0 <= row["checkpoints_reached"][0] <= row["n_checkpoints"]
+        assert (row["checkpoints_reached"][0] == row["n_checkpoints"]) == (row["outcomes"].get("success") == 1)
     r = CliRunner().invoke(app, ["evaluate", "--policy", str(out / "policy.pt"), "--split", "test",
                                  "--out", str(tmp_path / "ev2"), *COARSE])
     assert r.exit_code == 2 and "not built yet" in r.output and not (tmp_path / "ev2").exists()

@@ -271,6 +271,8 @@ class Trainer:
         }
         if updates:
             row["time/updates_per_s"] = updates / max(update_time, 1e-9)
+        if getattr(u, "anatomy_choice", None) is not None:  # training over a bank split: which of its anatomies
+            row["rollout/anatomy"] = int(u.anatomy_choice)
         return row
 
     def _batch(self, n: int) -> Batch:

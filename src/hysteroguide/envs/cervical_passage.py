@@ -201,6 +201,8 @@ class CervicalPassageEnv(gym.Env):
         self.sim = self._sim_for(self.base_anatomy, self.tissue_set)
         self.anatomy: Anatomy = self.sim.anatomy
         self._seed: int | None = None
+        self.anatomy_choice: int | None = None  # the randomization choice of this episode's anatomy (its
+        # index in AnatomyRandomization.choices, e.g. a bank split's order); None without choices
         self.workspace: Workspace | None = self._workspace_for(self.anatomy)
         self._builder: TrajectoryBuilder | None = None
         self._trajectory: Trajectory | None = None
@@ -248,7 +250,7 @@ class CervicalPassageEnv(gym.Env):
         super().reset(seed=seed)
         if seed is not None:
             self._seed = seed
-        params = self.randomization.sample(self.base_anatomy, self.np_random)
+        params, self.anatomy_choice = self.randomization.draw(self.base_anatomy, self.np_random)
         if self.config.tissue_set == "random":  # drawn only when asked, so other configs keep their draw sequence
             from ..physics.tissue import PRONY_SETS
 
@@ -418,6 +420,8 @@ class CervicalPassageEnv(gym.Env):
             "physics_dt_s": PHYSICS_DT_S,
             "workspace": self.workspace.to_dict() if self.workspace is not None else None,  # of this episode's anatomy
             "workspace_clipped_steps": 0,  # control steps whose command was clipped to it (updated as they happen)
+            **({"anatomy_choice": self.anatomy_choice, "anatomy_source": self.randomization.source}
+               if self.anatomy_choice is not None else {}),  # which of the randomization's choices, when drawn
         }
 
     @property

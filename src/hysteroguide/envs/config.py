@@ -66,12 +66,19 @@ class AnatomyRandomization:
                 raise AnatomyError(f"randomization {name}=({lo:g}, {hi:g}) must lie within [{a_lo:g}, {a_hi:g}]")
 
     def sample(self, base: AnatomyParams, rng: Any) -> AnatomyParams:
+        return self.draw(base, rng)[0]
+
+    def draw(self, base: AnatomyParams, rng: Any) -> tuple[AnatomyParams, int | None]:
+        """(the anatomy, the index of the choice it came from, ``None`` without choices); the same draws as
+        :meth:`sample`."""
+        choice = None
         if self.choices:
-            base = self.choices[int(rng.integers(len(self.choices)))]
+            choice = int(rng.integers(len(self.choices)))
+            base = self.choices[choice]
         if not self.ranges:
-            return base
+            return base, choice
         changes = {name: float(rng.uniform(lo, hi)) for name, (lo, hi) in sorted(self.ranges.items())}
-        return base.replace(**changes)
+        return base.replace(**changes), choice
 
 
 @dataclass(frozen=True)

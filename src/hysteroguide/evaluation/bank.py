@@ -50,7 +50,8 @@ def evaluate_on_bank(policy: Callable[[np.ndarray], np.ndarray], settings: dict[
                      "retroflexed": entry.difficulty.retroflexed, "stenotic": entry.difficulty.stenotic,
                      "flexion_angle_deg": entry.params.flexion_angle_deg, "success_rate": s["success_rate"],
                      **{k: s[k]["median"] for k in ("max_force_N", "integral_force_Ns", "execution_time_s",
-                                                     "force_fft")}})
+                                                     "force_fft")},
+                     **episode_endings(ev)})
     per_stratum = {}
     for stratum in STRATA:
         mine = [ev for ev, e in zip(evaluations, entries, strict=True) if e.difficulty.stratum == stratum]
@@ -61,6 +62,18 @@ def evaluate_on_bank(policy: Callable[[np.ndarray], np.ndarray], settings: dict[
                "overall": paper_summary([m for ev in evaluations for m in ev.metrics]),
                "per_stratum": per_stratum, "per_anatomy": rows}
     return summary, evaluations
+
+
+def episode_endings(ev: Evaluation) -> dict[str, Any]:
+    """How an anatomy's episodes ended: ``outcomes`` (count per outcome) and ``checkpoints_reached`` (per episode,
+    of ``n_checkpoints``; the last lies in the cavity), so a failure says where along the path it came."""
+    counts: dict[str, int] = {}
+    for o in ev.outcomes:
+        counts[o.outcome] = counts.get(o.outcome, 0) + 1
+    reached = [int(o.trajectory.checkpoint_index[-1]) if len(o.trajectory.checkpoint_index) else 0
+               for o in ev.outcomes]
+    n = ev.outcomes[0].trajectory.metadata.get("anatomy", {}).get("n_checkpoints") if ev.outcomes else None
+    return {"outcomes": dict(sorted(counts.items())), "checkpoints_reached": reached, "n_checkpoints": n}
 
 
 def compare_on_bank(entries: Sequence[BankEntry], evaluations: Sequence[Evaluation], experts_root: str | Path
