@@ -5,7 +5,7 @@ curves over seeds for our presets beside the Stable-Baselines3 peer.
         [--variants fast,no_layernorm,...] [--demos DIR]
     python benchmarks/learning.py --presets fast,paper,sb3 --seeds 3 --episodes 300 [--eval-every 10]
         [--eval-episodes 5] [--json FILE] [--plot docs/learning-curves.png] [--demos DIR] [--workers N] [--keep DIR]
-    python benchmarks/learning.py --runs [LABEL=]RUN_DIR [...] [--json FILE] [--plot FILE]
+    python benchmarks/learning.py --runs [LABEL=]RUN_DIR [...] [--curves EARLIER.json ...] [--json FILE] [--plot FILE]
 
 **Seeds mode** (``--presets``; issue 13's contract): each learner (a preset of ``hysteroguide.agents.PRESETS``
 without its stopping rule, or ``sb3``: :func:`hysteroguide.experiments.learning.run_sb3`) on seeds 0 … N−1, one
@@ -13,7 +13,8 @@ after the other in this process, or ``--workers N`` side by side (one process an
 curves are the same, the wall times are each run's own); ``--keep DIR`` keeps our presets' run folders;
 ``--runs`` summarises run folders trained elsewhere (``hysteroguide train --option
 schedule.stop_after_perfect_evals=0 --seed S``, finished or not: the curve is what they hold; ``LABEL=DIR`` names
-the learner, e.g. ``paper-ln=runs/p1``, where runs of one preset differ by ``--option``s). Per learner and
+the learner, e.g. ``paper-ln=runs/p1``, where runs of one preset differ by ``--option``s); ``--curves`` adds the
+curves of an earlier ``--json`` (a learner and seed may appear once). Per learner and
 seed the evaluation curve, every training episode's success, the episodes to the first perfect evaluation and the
 wall time; over seeds the mean with a bootstrap 95 % band, the interquartile mean and the 20-episode windows of
 training success (:func:`hysteroguide.experiments.learning.summarise`). The JSON holds all of it; ``--plot``
@@ -89,13 +90,19 @@ def _labelled_run(arg: str) -> tuple[str | None, Path]:
 
 
 def seeds_mode(args: argparse.Namespace) -> int:
-    from hysteroguide.experiments.learning import SB3, curve_from_run
+    from hysteroguide.experiments.learning import SB3, curve_from_run, curves_from_json
 
-    if args.runs:  # summarise run folders trained elsewhere (e.g. one `hysteroguide train` per seed, side by side)
+    if args.runs or args.curves:  # summarise run folders trained elsewhere (e.g. one `hysteroguide train` per
+        # seed, side by side), and the curves of earlier summaries
         try:
-            curves = [curve_from_run(d, label) for label, d in map(_labelled_run, args.runs)]
+            curves = [c for f in args.curves or [] for c in curves_from_json(f)]
+            curves += [curve_from_run(d, label) for label, d in map(_labelled_run, args.runs or [])]
         except (ValueError, OSError) as exc:
-            print(f"error: --runs: {exc}", file=sys.stderr)
+            print(f"error: --runs/--curves: {exc}", file=sys.stderr)
+            return 2
+        taken = [(c.learner, c.seed) for c in curves]
+        if len(set(taken)) != len(taken):
+            print(f"error: --runs/--curves: a learner and seed given twice ({taken})", file=sys.stderr)
             return 2
         args.presets = ",".join(dict.fromkeys(c.learner for c in curves))
         args.seeds = max(sum(c.learner == learner for c in curves) for learner in args.presets.split(","))
@@ -175,13 +182,15 @@ def main() -> int:
                     "(LEARNER-seedS each; default: temporary)")
     ap.add_argument("--runs", nargs="+", default=None, help="seeds mode: summarise these finished (or "
                     "unfinished) run folders instead of training, each [LABEL=]DIR; learner = LABEL or the preset")
+    ap.add_argument("--curves", nargs="+", type=Path, default=None, help="seeds mode: also summarise the curves "
+                    "of earlier --json files (their run folders may be gone), beside --runs")
     ap.add_argument("--demos", type=Path)
     ap.add_argument("--json", type=Path)
     args = ap.parse_args()
     if args.episodes < 1 or args.eval_every < 1 or args.eval_episodes < 1:
         print("error: --episodes, --eval-every and --eval-episodes must be >= 1", file=sys.stderr)
         return 2
-    if args.presets is not None or args.runs:
+    if args.presets is not None or args.runs or args.curves:
         return seeds_mode(args)
     names = [v for v in args.variants.split(",") if v]
     unknown = [v for v in names if v not in VARIANTS]

@@ -35,6 +35,17 @@ def test_windows_and_summary_on_known_curves(tmp_path):
 
     path = learning_curves(s, [c.to_dict() for c in curves], tmp_path / "curves.png")
     assert path.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+    # an earlier summary's curves read back (their run folders gone) summarise to the same numbers
+    import json
+
+    from hysteroguide.experiments.learning import curves_from_json
+
+    (tmp_path / "earlier.json").write_text(json.dumps({"curves": [c.to_dict() for c in curves], "summary": s}))
+    back = curves_from_json(tmp_path / "earlier.json")
+    assert back == curves and summarise(back) == s
+    (tmp_path / "bad.json").write_text('{"summary": {}}')
+    with pytest.raises(ValueError, match="bad.json: not a learning-curves JSON"):
+        curves_from_json(tmp_path / "bad.json")
 
 
 def test_the_sb3_peer_holds_the_demos_and_pretrains_on_them(small_params, small_demos):

@@ -20,9 +20,10 @@ the agent's own transitions uniformly), and its env resets are seeded once (at `
 
 from __future__ import annotations
 
+import json
 import time
 from collections.abc import Callable, Sequence
-from dataclasses import asdict, dataclass, field
+from dataclasses import asdict, dataclass, field, fields
 from pathlib import Path
 from typing import Any
 
@@ -54,6 +55,18 @@ class SeedCurve:
     def to_dict(self) -> dict[str, Any]:
         return {**asdict(self), "first_perfect": self.first_perfect,
                 "windows": window_success(self.train_success)}
+
+
+def curves_from_json(path: str | Path) -> list[SeedCurve]:
+    """The curves of an earlier ``benchmarks/learning.py --json FILE`` (whose run folders may be gone), to be
+    summarised again beside new runs."""
+    path = Path(path)
+    try:
+        data = json.loads(path.read_text())
+        names = {f.name for f in fields(SeedCurve)}
+        return [SeedCurve(**{k: v for k, v in c.items() if k in names}) for c in data["curves"]]
+    except (OSError, ValueError, KeyError, TypeError) as exc:
+        raise ValueError(f"{path}: not a learning-curves JSON ({exc})") from None
 
 
 def window_success(train_success: Sequence[bool], window: int = WINDOW) -> list[float]:
