@@ -21,7 +21,6 @@ uses, and prints the success per stratum. Needs the three splits built (``hyster
 from __future__ import annotations
 
 import argparse
-import json
 import sys
 import time
 import tomllib
@@ -66,25 +65,17 @@ def extend_states(obs: np.ndarray, checkpoints_m: np.ndarray) -> np.ndarray:
 
 
 def bank_demos(root: Path):
+    """The bank cohort's transitions (``experts.bank_cohort_transitions``), each dataset's states extended with
+    its own anatomy's checkpoints."""
     from hysteroguide.anatomy import build_anatomy
     from hysteroguide.anatomy.params import AnatomyParams
-    from hysteroguide.datasets import load_demos
-    from hysteroguide.datasets.store import Transitions
-    from hysteroguide.experts.bank_cohort import read_report
+    from hysteroguide.experts.bank_cohort import bank_cohort_transitions
 
-    parts = []
-    for row in read_report(root)["per_anatomy"]:
-        d = load_demos(root / f"anatomy_{int(row['index']):03d}")
-        t = d.transitions()
-        params = AnatomyParams.from_dict(d.trajectories()[0].metadata["anatomy"])
-        cps = build_anatomy(params).checkpoints
-        parts.append(Transitions(extend_states(t.observations, cps), t.actions, t.rewards,
-                                 extend_states(t.next_observations, cps), t.terminations, t.truncations,
-                                 t.episode_ids))
-    offsets = np.cumsum([0] + [int(p.episode_ids.max()) + 1 for p in parts[:-1]])
-    return Transitions(*(np.concatenate([getattr(p, f) for p in parts]) for f in (
-        "observations", "actions", "rewards", "next_observations", "terminations", "truncations")),
-        episode_ids=np.concatenate([p.episode_ids + o for p, o in zip(parts, offsets, strict=True)]))
+    def extend(states: np.ndarray, demos) -> np.ndarray:
+        params = AnatomyParams.from_dict(demos.trajectories()[0].metadata["anatomy"])
+        return extend_states(states, build_anatomy(params).checkpoints)
+
+    return bank_cohort_transitions(root, extend)
 
 
 def main() -> int:
@@ -100,12 +91,17 @@ def main() -> int:
     ap.add_argument("--evaluate-only", action="store_true", help="no training: evaluate the best policy of the "
                     "run in --out so far (its checkpoint's; for a run that was stopped early)")
     args = ap.parse_args()
+    from hysteroguide._io import write_json
     from hysteroguide.agents import PRESETS
+    from hysteroguide.agents.config import ConfigError
     from hysteroguide.agents.policy import load_policy
-    from hysteroguide.agents.trainer import Trainer, read_metrics
+    from hysteroguide.agents.trainer import Trainer, TrainingError, read_metrics
+    from hysteroguide.anatomy import AnatomyError
     from hysteroguide.anatomy.bank import read_split
+    from hysteroguide.datasets import DatasetError
     from hysteroguide.envs.cervical_passage import CervicalPassageEnv
     from hysteroguide.envs.config import AnatomyRandomization
+    from hysteroguide.evaluation.bank import anatomy_seed
     from hysteroguide.evaluation.run import evaluate_policy
 
     torch.set_num_threads(1)
@@ -113,36 +109,43 @@ def main() -> int:
         print(f"error: --out {args.out} exists; choose a new folder (or --evaluate-only)", file=sys.stderr)
         return 2
     changes = {"schedule.seed": args.seed, "schedule.episodes": args.episodes, "schedule.eval_episodes": 10}
-    for item in args.option:  # section.field=value, the value read as TOML (as `hysteroguide train --option`)
-        key, sep, raw = item.partition("=")
-        if not sep:
-            print(f"error: --option {item!r} must look like section.field=value", file=sys.stderr)
-            return 2
-        changes[key.strip()] = tomllib.loads(f"v = {raw}")["v"]
-    if args.pretrain is not None:
-        changes["schedule.pretrain_updates"] = args.pretrain
-    cfg = PRESETS["fast"].replace(**changes)
-    split = {s: read_split(s) for s in ("train", "validation", "test")}
+    try:
+        for item in args.option:  # section.field=value, the value read as TOML (as `hysteroguide train --option`)
+            key, sep, raw = item.partition("=")
+            if not sep:
+                raise ConfigError(f"--option {item!r} must look like section.field=value")
+            changes[key.strip()] = tomllib.loads(f"v = {raw}")["v"]
+        if args.pretrain is not None:
+            changes["schedule.pretrain_updates"] = args.pretrain
+        cfg = PRESETS["fast"].replace(**changes)
+        split = {s: read_split(s) for s in ("train", "validation", "test")}
+    except (ConfigError, tomllib.TOMLDecodeError, AnatomyError) as exc:
+        print(f"error: {exc}", file=sys.stderr)
+        return 2
 
     def env_over(name):
         r = AnatomyRandomization.from_bank([e.params for e in split[name].entries], f"bank {name}")
         return NextCheckpointAfter(CervicalPassageEnv(r.choices[0], randomization=r))
 
     train_min = None
-    if args.evaluate_only:
-        policy, episodes = best_so_far(args.out)
-    else:
-        t0 = time.perf_counter()
-        trainer = Trainer(cfg, args.out, env_over("train"), demos=bank_demos(args.demos),
-                          eval_env=env_over("validation"))
+    try:
+        if args.evaluate_only:
+            policy, episodes = best_so_far(args.out)
+        else:
+            t0 = time.perf_counter()
+            trainer = Trainer(cfg, args.out, env_over("train"), demos=bank_demos(args.demos),
+                              eval_env=env_over("validation"))
+    except (TrainingError, DatasetError) as exc:
+        print(f"error: {exc}", file=sys.stderr)
+        return 2
+    if not args.evaluate_only:
         result = trainer.run()
         train_min = round((time.perf_counter() - t0) / 60, 1)
         policy, episodes = load_policy(result.policy_path), result.episodes
     rows = []
     for e in split["test"].entries:  # the starts of `hysteroguide evaluate --anatomies test` (evaluation/bank.py)
         env = NextCheckpointAfter(CervicalPassageEnv(e.params))
-        seed = int(np.random.SeedSequence([0, e.index]).generate_state(1)[0] % (2**31))
-        o = evaluate_policy(policy, env, 1, seed=seed).outcomes[0]
+        o = evaluate_policy(policy, env, 1, seed=anatomy_seed(0, e.index)).outcomes[0]
         rows.append({"index": e.index, "stratum": e.difficulty.stratum, "flexion_angle_deg": e.params.flexion_angle_deg,
                      "outcome": o.outcome, "checkpoints_reached": int(o.trajectory.checkpoint_index[-1]),
                      "max_force_N": o.max_force_n})
@@ -159,7 +162,7 @@ def main() -> int:
            "episodes": episodes, "training_min": train_min, "validation_evaluations": evals,
            "kept_policy_episode": kept[-1] if kept else None, "test_success_rate": total, "strata": strata,
            "per_anatomy": rows}
-    args.json.write_text(json.dumps(out, indent=1))
+    write_json(args.json, out)
     per = ", ".join(f"{s} {100 * v:.0f} %" for s, v in strata.items())
     print(f"test success {100 * total:.0f} % ({per}); kept episode {out['kept_policy_episode']} of {episodes}")
     return 0

@@ -12,6 +12,7 @@ prints how that ends. The policy file must hold its critic (format 2, ``hysterog
 from __future__ import annotations
 
 import argparse
+import sys
 
 import numpy as np
 import torch
@@ -24,13 +25,22 @@ def main() -> int:
     ap.add_argument("--at", type=int, default=300, help="the step at which the critic is asked")
     ap.add_argument("--seed", type=int, default=None)
     args = ap.parse_args()
-    from hysteroguide.agents.policy import load_critic, load_policy
+    from hysteroguide.agents.policy import PolicyError, load_critic, load_policy
+    from hysteroguide.anatomy import AnatomyError
     from hysteroguide.anatomy.bank import read_split
     from hysteroguide.envs.settings import env_from_settings
 
     torch.set_num_threads(1)
-    pol, critic = load_policy(args.policy), load_critic(args.policy)
-    entry = read_split("test").entries[args.anatomy]
+    try:
+        pol, critic = load_policy(args.policy), load_critic(args.policy)
+        entries = read_split("test").entries
+    except (PolicyError, AnatomyError) as exc:
+        print(f"error: {exc}", file=sys.stderr)
+        return 2
+    if not 0 <= args.anatomy < len(entries):
+        print(f"error: --anatomy {args.anatomy}: the test split has anatomies 0-{len(entries) - 1}", file=sys.stderr)
+        return 2
+    entry = entries[args.anatomy]
     base = {k: v for k, v in pol.env_settings.items() if k not in ("randomization", "anatomy_choices")}
     env = env_from_settings({**base, "anatomy": entry.params.to_dict()})
     obs, _ = env.reset(seed=1000 + args.anatomy if args.seed is None else args.seed)

@@ -19,6 +19,11 @@ from ..metrics import paper_summary
 from .run import Evaluation, evaluate_policy
 
 
+def anatomy_seed(seed: int, index: int) -> int:
+    """The evaluation seed of the anatomy at ``index`` of a split in a bank evaluation seeded ``seed``."""
+    return int(np.random.SeedSequence([seed, index]).generate_state(1)[0] % (2**31))
+
+
 def evaluate_on_bank(policy: Callable[[np.ndarray], np.ndarray], settings: dict[str, Any],
                      entries: Sequence[BankEntry], episodes: int, *, seed: int = 0,
                      progress: Callable[[int, int], None] | None = None,
@@ -39,9 +44,8 @@ def evaluate_on_bank(policy: Callable[[np.ndarray], np.ndarray], settings: dict[
             if progress is not None:
                 progress(offset + i, total)
 
-        ev = evaluate_policy(policy, env, episodes, seed=int(np.random.SeedSequence([seed, entry.index])
-                                                             .generate_state(1)[0] % (2**31)),
-                             progress=tick, mapper=mapper)
+        ev = evaluate_policy(policy, env, episodes, seed=anatomy_seed(seed, entry.index), progress=tick,
+                             mapper=mapper)
         env.close()
         done += episodes
         evaluations.append(ev)

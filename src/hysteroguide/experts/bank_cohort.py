@@ -13,18 +13,22 @@ so that each worker keeps its env for the anatomy's next trial.
 
 from __future__ import annotations
 
+import dataclasses
 import os
 from collections.abc import Callable, Iterator, Sequence
 from concurrent.futures import FIRST_COMPLETED, ProcessPoolExecutor, wait
 from pathlib import Path
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 from ..anatomy import AnatomyParams
-from ..datasets import DEFAULT_DATASET_ID, DatasetError, DemoDataset, RecordedEpisode, Transitions, load_demos
+from ..datasets import DEFAULT_DATASET_ID, DatasetError, DemoDataset, Demos, RecordedEpisode, Transitions, load_demos
 from ..envs.cervical_passage import CervicalPassageEnv
 from .cohort import EXPERTS
 from .generate import cohort_report
 from .trials import Mapper, _worker_trial, expert_config
+
+if TYPE_CHECKING:
+    import numpy as np
 
 REPORT_FILE = "bank_cohort.json"
 
@@ -112,9 +116,12 @@ def read_report(root: str | Path) -> dict[str, Any]:
     return report
 
 
-def bank_cohort_transitions(root: str | Path) -> Transitions:
+def bank_cohort_transitions(root: str | Path, extend: Callable[[np.ndarray, Demos], np.ndarray] | None = None
+                            ) -> Transitions:
     """The transitions of every anatomy's dataset of a bank cohort, in anatomy order, as one set (episode ids made
-    unique across the datasets): what ``train --anatomies`` learns from with ``--demos`` = such a folder."""
+    unique across the datasets): what ``train --anatomies`` learns from with ``--demos`` = such a folder.
+    ``extend(states, demos)``, when given, maps each dataset's observations and next observations (e.g. to a
+    larger state computed from them and that dataset's anatomy)."""
     import numpy as np
 
     root = Path(root)
@@ -125,7 +132,14 @@ def bank_cohort_transitions(root: str | Path) -> Transitions:
         raise DatasetError(f"{root / REPORT_FILE}: not a bank cohort report ({exc})") from None
     if not indices:
         raise DatasetError(f"{root / REPORT_FILE}: the cohort holds no anatomy")
-    parts = [load_demos(root / f"anatomy_{i:03d}").transitions() for i in indices]
+    parts = []
+    for i in indices:
+        demos = load_demos(root / f"anatomy_{i:03d}")
+        t = demos.transitions()
+        if extend is not None:
+            t = dataclasses.replace(t, observations=extend(t.observations, demos),
+                                    next_observations=extend(t.next_observations, demos))
+        parts.append(t)
     offsets = np.cumsum([0] + [int(p.episode_ids.max()) + 1 if len(p) else 0 for p in parts[:-1]])
     return Transitions(*(np.concatenate([getattr(p, f) for p in parts]) for f in (
         "observations", "actions", "rewards", "next_observations", "terminations", "truncations")),
