@@ -1,6 +1,6 @@
 """Endoscope camera benchmark: frames/s at 64², 128² and 256² with the per-frame mesh update, on one core.
 
-    python benchmarks/render.py [--json FILE] [--frames 300] [--small] [--strip FILE.png]
+    python benchmarks/render.py [--json FILE] [--frames 300] [--small] [--strip FILE.png] [--stages]
 
 The states are recorded once from a scripted passage (CentrelinePolicy on the default anatomy: the FEM node
 positions and the scope pose of every control step until the passage ends, cycled when --frames asks for more).
@@ -9,7 +9,9 @@ binding), culls the faces, uploads the vertices and faces, draws, and reads back
 face ids, in the second column). llvmpipe rasterises in the calling thread (LP_NUM_THREADS=0, the camera's
 default), so the process uses one core. Frames/s are given by wall clock and by the process's CPU time (the two
 differ when the machine is shared with other work). ``--strip`` also draws a strip of frames along the passage
-(30° and 0° optics, 256 px) into a PNG (docs/endoscope-strip.png).
+(30° and 0° optics, 256 px) into a PNG (docs/endoscope-strip.png). ``--stages`` also times a frame's stages
+one by one at 128² (the node mapping, the culling and sorting, the upload and draw waited for with ``finish``,
+the read-back): where the time goes.
 """
 
 from __future__ import annotations
@@ -92,12 +94,35 @@ def time_frames(cam: EndoscopeCamera, states: list) -> dict:
     return {"fps_wall": len(states) / wall, "fps_cpu": len(states) / cpu}
 
 
+def time_stages(cam: EndoscopeCamera, states: list) -> dict:
+    """Milliseconds per frame in each stage of :meth:`EndoscopeCamera.render`, over ``states``."""
+    totals = dict.fromkeys(("map_ms", "cull_sort_ms", "upload_draw_ms", "read_ms"), 0.0)
+    for nodes, pose in states:
+        t0 = time.perf_counter()
+        data = cam.vertices_of(nodes)
+        t1 = time.perf_counter()
+        culled = cam._cull(pose, data)
+        t2 = time.perf_counter()
+        if culled is None:
+            continue
+        view, m, faces = culled
+        cam._draw(data, view, m)
+        cam._ctx.finish()  # the draw is asynchronous: wait for it here, not in the read-back
+        t3 = time.perf_counter()
+        cam._read(faces)
+        t4 = time.perf_counter()
+        for key, dt in zip(totals, (t1 - t0, t2 - t1, t3 - t2, t4 - t3), strict=True):
+            totals[key] += 1e3 * dt
+    return {k: v / len(states) for k, v in totals.items()}
+
+
 def main() -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--json", type=Path)
     ap.add_argument("--frames", type=int, default=300)
     ap.add_argument("--small", action="store_true", help="use the ~4000-face test mesh")
     ap.add_argument("--strip", type=Path, help="also draw a strip of frames along the passage (PNG)")
+    ap.add_argument("--stages", action="store_true", help="also time a frame's stages at 128²")
     args = ap.parse_args()
     if not 20 <= args.frames <= 100_000:
         print("error: --frames must be in [20, 100000]", file=sys.stderr)
@@ -117,6 +142,11 @@ def main() -> int:
                     r = time_frames(cam, states)
                 row.update({f"{k}{'_with_ids' if ids else ''}": v for k, v in r.items()})
             rows.append(row)
+        stages = None
+        if args.stages:
+            with EndoscopeCamera(anatomy, CameraSpec(resolution_px=128)) as cam:
+                time_frames(cam, states[:20])  # warm-up
+                stages = time_stages(cam, states)
         if args.strip:
             draw_strip(args.strip, anatomy, passage, info_rows)
     except RenderUnavailable as exc:
@@ -132,6 +162,10 @@ def main() -> int:
     for r in rows:
         print(f"{r['resolution_px']:>7d}²  {r['fps_wall']:16.0f} {r['fps_cpu']:15.0f} {r['fps_wall_with_ids']:18.0f} "
               f"{r['fps_cpu_with_ids']:17.0f}")
+    if stages:
+        print("\nstages at 128² (ms per frame): " + ", ".join(f"{k[:-3].replace('_', ' + ')} {v:.2f}"
+                                                           for k, v in stages.items())
+              + f"; sum {sum(stages.values()):.2f}")
     at128 = next(r for r in rows if r["resolution_px"] == 128)
     print(f"\ngoal >= {GOAL_FPS_128:.0f} frames/s at 128²: wall {at128['fps_wall']:.0f}, CPU {at128['fps_cpu']:.0f}")
     if args.json:
@@ -144,7 +178,8 @@ def main() -> int:
                                            "note": ("shared with other work while measured (see the load average)"
                                                     if shared else "otherwise idle")},
                                "n_visual_faces": faces, "n_nodes": int(len(anatomy.nodes)),
-                               "goal_fps_128": GOAL_FPS_128, "rows": rows})
+                               "goal_fps_128": GOAL_FPS_128, "rows": rows,
+                               **({"stages_128": stages} if stages else {})})
     return 0
 
 

@@ -21,21 +21,33 @@ from .encoders import PixelObs, proprio_of
 
 @dataclass(frozen=True)
 class Batch:
-    """A batch of transitions; ``done`` is 1.0 for terminations only (a time-limit truncation bootstraps)."""
+    """A batch of transitions; ``done`` is 1.0 for terminations only (a time-limit truncation bootstraps).
+
+    ``demo`` marks the transitions drawn from the demonstrations (1.0) apart from the agent's own (0.0); None
+    when the sampler did not say (then none count as demonstrations)."""
 
     obs: torch.Tensor | PixelObs
     act: torch.Tensor
     rew: torch.Tensor
     next_obs: torch.Tensor | PixelObs
     done: torch.Tensor
+    demo: torch.Tensor | None = None
 
     def __len__(self) -> int:
         return self.rew.shape[0]
 
+    def as_demo(self, flag: bool = True) -> Batch:
+        """The same transitions, every one marked as from the demonstrations (or, ``flag=False``, as not)."""
+        return Batch(*self.fields(), torch.full_like(self.rew, float(flag)))
+
     @staticmethod
     def cat(a: Batch, b: Batch) -> Batch:
-        return Batch(*(PixelObs.cat(x, y) if isinstance(x, PixelObs) else torch.cat([x, y])
-                       for x, y in zip(a.fields(), b.fields(), strict=True)))
+        parts = [PixelObs.cat(x, y) if isinstance(x, PixelObs) else torch.cat([x, y])
+                 for x, y in zip(a.fields(), b.fields(), strict=True)]
+        demo = None
+        if a.demo is not None or b.demo is not None:
+            demo = torch.cat([torch.zeros_like(x.rew) if x.demo is None else x.demo for x in (a, b)])
+        return Batch(*parts, demo)
 
     def fields(self) -> tuple[torch.Tensor, ...]:
         return self.obs, self.act, self.rew, self.next_obs, self.done

@@ -70,6 +70,10 @@ class SACConfig:
     image_px: int = 64  # the user observation's image (EnvConfig.camera_observation_px), 64-128
     encoder_features: int = 50  # the encoder's image features (SAC-AE, DrQ: 50)
     image_shift_px: int = 0  # DrQ's random shift, +- pixels with replicate padding (0: no augmentation)
+    # the actor's behaviour cloning on demonstration transitions, times the batch's mean |Q| (0: none; TD3+BC,
+    # Fujimoto & Gu 2021, weigh it as 1/alpha = 1/2.5 = 0.4); modern variant only
+    bc_weight: float = 0.0
+    bc_q_filter: bool = True  # clone only where Q(s, a_expert) > Q(s, mu(s)) (Nair et al. 2018's Q-filter)
 
     def __post_init__(self) -> None:
         _check_choice(self, "variant", VARIANTS)
@@ -94,7 +98,11 @@ class SACConfig:
         _check_float(self, "log_std_max", 0.0, 10.0)
         if self.target_entropy is not None:
             _check_float(self, "target_entropy", -1e3, 1e3)
-        for name in ("layer_norm", "learn_alpha"):
+        _check_float(self, "bc_weight", 0.0, 1e3)
+        if self.bc_weight > 0 and self.variant != "modern":
+            raise ConfigError("SACConfig.bc_weight > 0 needs variant='modern' (the behaviour-cloning term is in "
+                              "the modern actor loss)")
+        for name in ("layer_norm", "learn_alpha", "bc_q_filter"):
             if not isinstance(getattr(self, name), bool):
                 raise ConfigError(f"SACConfig.{name}={getattr(self, name)!r} must be true or false")
 

@@ -94,7 +94,7 @@ class SAC:
         if self.encoder is not None and self.config.image_shift_px > 0:
             pad, g = self.config.image_shift_px, self.generator
             batch = Batch(augment(batch.obs, pad, g), batch.act, batch.rew, augment(batch.next_obs, pad, g),
-                          batch.done)
+                          batch.done, batch.demo)
         losses = self.update_paper(batch) if self.config.variant == "paper" else self.update_modern(batch)
         self.n_updates += 1
         return losses
@@ -128,11 +128,19 @@ class SAC:
                K a random subset of ``critic_subset`` members
         J_Q  = sum_k E [ 1/2 (Q_k(s,a) - y)^2 ]
         J_pi = E [ alpha log pi(a|s) - Qbar(s,a) ],  Qbar = min over members (<= 2) or their mean (ensembles)
+               + bc_weight |Qbar| E_demo [ m(s,a) |mu(s) - a|^2 ]   (only with ``bc_weight`` > 0, below)
         J_alpha = E [ -log alpha (log pi(a|s) + target_entropy) ]
 
         With an image encoder f (SAC-AE, Yarats et al. 2019; DrQ, Kostrikov et al. 2020; DrQ-v2, Yarats et al.
         2021) every s above is f(s): J_Q trains f; the target reads f(s') without gradient (no target encoder, as
         in DrQ-v2); pi and J_pi read f(s) detached, so the actor's loss does not reach the encoder.
+
+        The behaviour-cloning term (``bc_weight`` > 0) pulls the policy's mean action mu(s) = tanh(mean) towards
+        the expert's action on the batch's demonstration transitions. It is scaled by the batch's mean |Qbar|, so
+        its weight against the Q term does not drift as the critic's values grow (TD3+BC, Fujimoto & Gu 2021: their
+        alpha = 2.5 is ``bc_weight`` = 1/2.5). With ``bc_q_filter`` the mask m(s,a) keeps only the transitions
+        where the critic rates the expert's action above the policy's, min_k Q_k(s,a) > min_k Q_k(s,mu(s))
+        (the Q-filter of Nair et al. 2018), so a critic that has learnt better than the expert is not overruled.
         """
         losses = self.modern_losses(b)
         self._step(losses["critic_loss"] + losses["actor_loss"] + losses["alpha_loss"])
@@ -158,8 +166,27 @@ class SAC:
         q_new = q_all.min(0).values if c.n_critics <= 2 else q_all.mean(0)
         pi_loss = (alpha.detach() * logp - q_new).mean()
         alpha_loss = self._alpha_loss(logp)
-        return {"critic_loss": q_loss, "actor_loss": pi_loss, "alpha_loss": alpha_loss,
-                "entropy": -logp.detach().mean(), "q": q_new.detach().mean()}
+        out = {"critic_loss": q_loss, "actor_loss": pi_loss, "alpha_loss": alpha_loss,
+               "entropy": -logp.detach().mean(), "q": q_new.detach().mean()}
+        if c.bc_weight > 0:
+            bc, kept = self._bc_loss(z, b)
+            out["actor_loss"] = pi_loss + c.bc_weight * q_new.detach().abs().mean() * bc
+            out.update(bc_loss=bc.detach(), bc_kept=kept)
+        return out
+
+    def _bc_loss(self, z: torch.Tensor, b: Batch) -> tuple[torch.Tensor, torch.Tensor]:
+        """The mean over the batch's demonstration transitions of m(s,a) |mu(s) - a|^2, and the fraction of
+        them the Q-filter kept (see :meth:`update_modern`). Zero when the batch holds no demonstrations."""
+        demo = torch.zeros_like(b.rew) if b.demo is None else b.demo
+        mu = self.policy.deterministic(z)
+        mask = demo
+        if self.config.bc_q_filter:
+            with torch.no_grad():
+                better = self.q(z, b.act).min(0).values > self.q(z, mu).min(0).values
+            mask = demo * better.to(demo.dtype)
+        n_demo = demo.sum().clamp(min=1.0)
+        bc = (mask * (mu - b.act).pow(2).sum(1)).sum() / n_demo
+        return bc, (mask.sum() / n_demo).detach()
 
     def _alpha_loss(self, logp: torch.Tensor) -> torch.Tensor:
         if not self.config.learn_alpha:

@@ -213,7 +213,7 @@ class Trainer:
         t0 = time.perf_counter()
         sums: dict[str, float] = {}
         for i in range(n):
-            losses = self.agent.update(self.demos.sample(self.config.sac.batch_size, self.sampler))
+            losses = self.agent.update(self.demos.sample(self.config.sac.batch_size, self.sampler).as_demo())
             for k, v in losses.items():
                 sums[k] = sums.get(k, 0.0) + float(v)
             if self.on_pretrain is not None and ((i + 1) % 100 == 0 or i + 1 == n):
@@ -279,11 +279,12 @@ class Trainer:
         source = self.schedule.next_source()
         self.counts[source] += 1
         if source == "expert":
-            return self.demos.sample(n, self.sampler)
+            return self.demos.sample(n, self.sampler).as_demo()
         if source == "mixed":
             nd = int(round(n * self.schedule.demo_fraction))
-            return Batch.cat(self.demos.sample(nd, self.sampler), self.replay.sample(n - nd, self.sampler))
-        return self.replay.sample(n, self.sampler)
+            return Batch.cat(self.demos.sample(nd, self.sampler).as_demo(),
+                             self.replay.sample(n - nd, self.sampler).as_demo(False))
+        return self.replay.sample(n, self.sampler).as_demo(False)
 
     def evaluate(self, episodes: int) -> dict[str, float]:
         """Deterministic episodes on the evaluation env (seeds apart from training); eval/ metrics."""

@@ -138,17 +138,30 @@ class EndoscopeCamera:
         data = self._rest if vertices is None else np.ascontiguousarray(vertices, dtype=float)
         if data.shape != self._rest.shape:
             raise ValueError(f"vertices must have shape {self._rest.shape}, got {data.shape}")
+        culled = self._cull(pose, data)
+        if culled is None:
+            return self._inside_tissue()
+        view, m, faces = culled
+        self._draw(data, view, m)
+        return self._read(faces)
+
+    # the three stages of a frame (benchmarks/render.py --stages times them one by one)
+    def _cull(self, pose: ScopePose, data: np.ndarray):
+        """(view, number of faces drawn, their face indices near first), or None for a lens inside the tissue."""
         view = view_frame(pose, self.spec.optics_deg)
         m, crossings = visible_faces(data, self._triangles, view.eye, view.right, view.up, view.forward,
                                      self._tan_half, self.spec.near_m, self.spec.far_m, self._codes, self._view,
                                      self._visible, self._visible_face, self._visible_z)
         if crossings % 2:
-            return self._inside_tissue()
+            return None
         # front to back, so that the depth test spares shading the hidden fragments (a fifth of a frame)
-        near_first = np.argsort(self._visible_z[:m])
-        faces = self._visible_face[:m][near_first]
+        self._near_first = np.argsort(self._visible_z[:m])
+        return view, m, self._visible_face[:m][self._near_first]
+
+    def _draw(self, data: np.ndarray, view, m: int) -> None:
+        """Upload the vertices and the culled faces, and draw them into the framebuffer."""
         self._vbo.write(data.astype("f4"))
-        self._ibo.write(self._visible[:m][near_first])
+        self._ibo.write(self._visible[:m][self._near_first])
         self._prog["u_view"].write(view.view_matrix().T.astype("f4").tobytes())
         ctx = self._ctx
         self._fbo.use()
@@ -156,6 +169,9 @@ class EndoscopeCamera:
         self._fbo.clear(0.0, 0.0, 0.0, 0.0, depth=1.0)
         if m:
             self._vao.render(vertices=3 * m)
+
+    def _read(self, faces: np.ndarray) -> Frame:
+        """Read RGB, depth and (optionally) face ids back, flipped to a top-left origin."""
         n = self.spec.resolution_px
         rgb = np.frombuffer(self._fbo.read(components=3, attachment=0), dtype=np.uint8).reshape(n, n, 3)[::-1]
         raw = np.frombuffer(self._fbo.read(components=2, attachment=1, dtype="f4"), dtype=np.float32)
