@@ -28,7 +28,7 @@ def main() -> int:
     from hysteroguide.agents.policy import PolicyError, load_critic, load_policy
     from hysteroguide.anatomy import AnatomyError
     from hysteroguide.anatomy.bank import read_split
-    from hysteroguide.envs.settings import env_from_settings
+    from hysteroguide.evaluation.bank import entry_env
 
     torch.set_num_threads(1)
     try:
@@ -41,8 +41,7 @@ def main() -> int:
         print(f"error: --anatomy {args.anatomy}: the test split has anatomies 0-{len(entries) - 1}", file=sys.stderr)
         return 2
     entry = entries[args.anatomy]
-    base = {k: v for k, v in pol.env_settings.items() if k not in ("randomization", "anatomy_choices")}
-    env = env_from_settings({**base, "anatomy": entry.params.to_dict()})
+    env = entry_env(pol.env_settings, entry)
     obs, _ = env.reset(seed=1000 + args.anatomy if args.seed is None else args.seed)
     print(f"anatomy {args.anatomy}: {entry.difficulty.stratum}, angle {entry.params.flexion_angle_deg:.1f} deg; "
           f"checkpoints (mm) {np.round(env.unwrapped.anatomy.checkpoints * 1e3, 1).tolist()}")

@@ -24,21 +24,26 @@ def anatomy_seed(seed: int, index: int) -> int:
     return int(np.random.SeedSequence([seed, index]).generate_state(1)[0] % (2**31))
 
 
+def entry_env(settings: dict[str, Any], entry: BankEntry):
+    """The env of a policy's ``settings`` on one bank ``entry``'s anatomy (any anatomy randomisation dropped)."""
+    from ..envs.settings import env_from_settings
+
+    base = {k: v for k, v in settings.items() if k not in ("randomization", "anatomy_choices")}
+    return env_from_settings({**base, "anatomy": entry.params.to_dict()})
+
+
 def evaluate_on_bank(policy: Callable[[np.ndarray], np.ndarray], settings: dict[str, Any],
                      entries: Sequence[BankEntry], episodes: int, *, seed: int = 0,
                      progress: Callable[[int, int], None] | None = None,
                      mapper: Any = None) -> tuple[dict[str, Any], list[Evaluation]]:
     """(summary, one Evaluation per entry). ``settings``: the policy's env settings (its anatomy is replaced by
     each entry's, any anatomy randomisation dropped). ``progress(episodes done, total)``."""
-    from ..envs.settings import env_from_settings
-
     if episodes < 1:
         raise ValueError(f"episodes={episodes} must be >= 1 per anatomy")
-    base = {k: v for k, v in settings.items() if k not in ("randomization", "anatomy_choices")}
     evaluations, rows = [], []
     total, done = episodes * len(entries), 0
     for entry in entries:
-        env = env_from_settings({**base, "anatomy": entry.params.to_dict()})
+        env = entry_env(settings, entry)
 
         def tick(i: int, _outcome, offset=done) -> None:
             if progress is not None:
