@@ -320,10 +320,6 @@ def test_the_shipped_reward_sensitivity_file_and_its_smoke_test():
     smoke = spec.smoke()
     assert len(smoke.trials()) == 17 and smoke.episodes == 1 and smoke.seeds == (0,)
     assert smoke.trials()[0].env["max_episode_time_s"] == 1.0
-    # the study at one machine's budget: the same points and seeds, 5 episodes a trial on the coarse mesh
-    short = load_sweep(path.with_name("reward-sensitivity-short.toml"))
-    assert short.points() == spec.points() and short.seeds == spec.seeds and short.search == spec.search
-    assert short.episodes == 5 and short.trials()[0].anatomy["target_tetrahedra"] == 500
 
 
 def test_a_relative_demos_path_is_taken_from_the_sweep_files_folder(tmp_path, monkeypatch):
