@@ -284,3 +284,22 @@ def test_training_stops_after_k_perfect_evaluations(short_env, small_demos, tmp_
     assert load_checkpoint(tmp_path / "run" / "checkpoint.pt")["stopped_early"]
     again = Trainer(cfg, tmp_path / "run", short_env, demos=demos.transitions(), resume=True, tensorboard=False)
     assert again.run().episodes == 6  # a finished run stays finished
+
+
+def test_a_training_episode_without_progress_ends_as_stalled(short_env, small_demos, tmp_path, monkeypatch):
+    """schedule.stall_limit_s: no new checkpoint for that long ends a training episode; its last transition is
+    stored as terminal, the earlier ones are not; the evaluations keep the env's own ending (the time limit)."""
+    _, demos = small_demos
+    cfg = tiny("fast", 1, stall_limit_s=0.5, eval_every=1, eval_episodes=1)
+    trainer = Trainer(cfg, tmp_path / "run", short_env, demos=demos.transitions(), tensorboard=False)
+    monkeypatch.setattr(trainer.agent, "act", lambda obs, deterministic=False: np.zeros(ACT, np.float32))
+    trainer.run()
+    row = [r for r in read_metrics(tmp_path / "run") if r.get("episode") == 1][0]
+    steps = round(0.5 * 30)  # 30 control steps a second, and the scope never moves: no checkpoint
+    assert row["rollout/outcome"] == "stalled" and row["rollout/length"] == steps
+    assert row["rollout/time_s"] == pytest.approx(0.5, abs=1e-6) and row["rollout/success"] == 0.0
+    done = trainer.replay.done[:len(trainer.replay)]
+    assert len(trainer.replay) == steps and float(done[-1]) == 1.0 and float(done[:-1].sum()) == 0.0
+    assert row["eval/time_s"] == pytest.approx(2.0, abs=0.05)  # the evaluation ran to the env's 2 s limit
+    with pytest.raises(ConfigError, match="stall_limit_s"):
+        ScheduleConfig(stall_limit_s=-1.0)

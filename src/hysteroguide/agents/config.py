@@ -131,6 +131,10 @@ class ScheduleConfig:
     eval_every: int = 0  # episodes between deterministic evaluations (0: none during training)
     eval_episodes: int = 10
     stop_after_perfect_evals: int = 0  # stop once this many evaluations in a row succeeded on every start (0: never)
+    # a training episode that reaches no new checkpoint for this long (simulated s) ends there, its last transition
+    # stored as terminal, outcome "stalled" (0: never; the paper's episodes end at the time limit only). The
+    # evaluations keep the env's own ending. Issue 14: the critics overrate a stall they bootstrap from
+    stall_limit_s: float = 0.0
     seed: int = 0
 
     def __post_init__(self) -> None:
@@ -146,6 +150,7 @@ class ScheduleConfig:
         _check_int(self, "eval_every", 0, 10_000_000)
         _check_int(self, "eval_episodes", 1, 100_000)
         _check_int(self, "stop_after_perfect_evals", 0, 1_000_000)
+        _check_float(self, "stall_limit_s", 0.0, 1e4)
         _check_int(self, "seed", 0, 2**31 - 1)
 
     @property

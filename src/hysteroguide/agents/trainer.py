@@ -228,14 +228,20 @@ class Trainer:
         s, sac = self.config.schedule, self.config.sac
         env, agent = self.env, self.agent
         t0 = time.perf_counter()
-        obs, _ = env.reset(seed=episode_seed(s.seed, self.episode))
+        obs, info = env.reset(seed=episode_seed(s.seed, self.episode))
         total, n, updates = 0.0, 0, 0
         sums: dict[str, torch.Tensor] = {}
         update_time = 0.0
+        progress = (info.get("checkpoint_index", 0), info.get("time_s", 0.0))  # the last new checkpoint, and when
+        stalled = False
         while True:
             action = agent.act(obs)
             next_obs, reward, terminated, truncated, info = env.step(action)
-            self.replay.add(obs, action, reward, next_obs, terminated)
+            if s.stall_limit_s > 0 and not (terminated or truncated):
+                if info["checkpoint_index"] > progress[0]:
+                    progress = (info["checkpoint_index"], info["time_s"])
+                stalled = info["time_s"] - progress[1] >= s.stall_limit_s - 1e-9
+            self.replay.add(obs, action, reward, next_obs, terminated or stalled)
             obs = next_obs
             total += float(reward)
             n += 1
@@ -248,18 +254,19 @@ class Trainer:
                         sums[k] = sums[k] + v if k in sums else v
                     updates += 1
                 update_time += time.perf_counter() - tu
-            if terminated or truncated:
+            if terminated or truncated or stalled:
                 break
         self.episode += 1
         u = env.unwrapped
         traj = u.trajectory if u.trajectory is not None else u.current_trajectory()
-        success = info.get("outcome") == "success"
+        outcome = "stalled" if stalled else info.get("outcome")
+        success = outcome == "success"
         self.recent.append(float(success))
         dt = time.perf_counter() - t0
         force = traj.force_magnitude_n
         row: dict[str, Any] = {
             "episode": self.episode, "env_steps": self.env_steps,
-            "rollout/return": total, "rollout/length": n, "rollout/outcome": info.get("outcome"),
+            "rollout/return": total, "rollout/length": n, "rollout/outcome": outcome,
             "rollout/success": float(success), "rollout/success_rate_20": float(np.mean(self.recent)),
             "rollout/max_force_N": float(force.max()) if len(force) else 0.0,
             "rollout/time_s": float(info.get("time_s", 0.0)), "rollout/checkpoints": int(info["checkpoint_index"]),
