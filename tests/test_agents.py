@@ -290,7 +290,7 @@ def test_a_training_episode_without_progress_ends_as_stalled(short_env, small_de
     """schedule.stall_limit_s: no new checkpoint for that long ends a training episode; its last transition is
     stored as terminal, the earlier ones are not; the evaluations keep the env's own ending (the time limit)."""
     _, demos = small_demos
-    cfg = tiny("fast", 1, stall_limit_s=0.5, eval_every=1, eval_episodes=1)
+    cfg = tiny("fast", 1, stall_limit_s=0.5, stall_penalty=50.0, eval_every=1, eval_episodes=1)
     trainer = Trainer(cfg, tmp_path / "run", short_env, demos=demos.transitions(), tensorboard=False)
     monkeypatch.setattr(trainer.agent, "act", lambda obs, deterministic=False: np.zeros(ACT, np.float32))
     trainer.run()
@@ -300,6 +300,12 @@ def test_a_training_episode_without_progress_ends_as_stalled(short_env, small_de
     assert row["rollout/time_s"] == pytest.approx(0.5, abs=1e-6) and row["rollout/success"] == 0.0
     done = trainer.replay.done[:len(trainer.replay)]
     assert len(trainer.replay) == steps and float(done[-1]) == 1.0 and float(done[:-1].sum()) == 0.0
+    # the stop's penalty is in the stored reward of the last transition only; the logged return is the env's
+    stored = trainer.replay.rew[:steps].double()
+    assert float(stored.sum()) == pytest.approx(row["rollout/return"] - 50.0, abs=1e-3)
+    assert float(stored[-1]) < -50.0 < float(stored[:-1].min())
     assert row["eval/time_s"] == pytest.approx(2.0, abs=0.05)  # the evaluation ran to the env's 2 s limit
     with pytest.raises(ConfigError, match="stall_limit_s"):
         ScheduleConfig(stall_limit_s=-1.0)
+    with pytest.raises(ConfigError, match="stall_penalty"):
+        ScheduleConfig(stall_penalty=float("nan"))

@@ -135,6 +135,9 @@ class ScheduleConfig:
     # stored as terminal, outcome "stalled" (0: never; the paper's episodes end at the time limit only). The
     # evaluations keep the env's own ending. Issue 14: the critics overrate a stall they bootstrap from
     stall_limit_s: float = 0.0
+    # taken from the stored reward of that last transition: without it the stop is an exit from the per-step
+    # costs (value 0 after it), which an agent learns to seek; ~0.9 / (1 - gamma) = 90 prices it as stalling on
+    stall_penalty: float = 0.0
     seed: int = 0
 
     def __post_init__(self) -> None:
@@ -151,6 +154,7 @@ class ScheduleConfig:
         _check_int(self, "eval_episodes", 1, 100_000)
         _check_int(self, "stop_after_perfect_evals", 0, 1_000_000)
         _check_float(self, "stall_limit_s", 0.0, 1e4)
+        _check_float(self, "stall_penalty", 0.0, 1e6)
         _check_int(self, "seed", 0, 2**31 - 1)
 
     @property

@@ -241,7 +241,8 @@ class Trainer:
                 if info["checkpoint_index"] > progress[0]:
                     progress = (info["checkpoint_index"], info["time_s"])
                 stalled = info["time_s"] - progress[1] >= s.stall_limit_s - 1e-9
-            self.replay.add(obs, action, reward, next_obs, terminated or stalled)
+            self.replay.add(obs, action, reward - s.stall_penalty if stalled else reward, next_obs,
+                            terminated or stalled)
             obs = next_obs
             total += float(reward)
             n += 1
