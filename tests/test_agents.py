@@ -153,7 +153,7 @@ def test_paper_pattern_is_four_replay_then_one_expert():
     assert BatchSchedule(0.0, 4, has_demos=False).next_source() == "replay"
 
 
-def test_mixed_batches_are_half_demo_half_online():
+def test_mixed_batches_are_half_demo_half_online_and_marked():
     demos, online = random_buffer(seed=1), random_buffer(seed=2)
     demos.rew[:] = 1.0
     online.rew[:] = -1.0
@@ -162,6 +162,10 @@ def test_mixed_batches_are_half_demo_half_online():
     trainer.sampler, trainer.counts = torch.Generator().manual_seed(0), {"replay": 0, "expert": 0, "mixed": 0}
     b = trainer._batch(256)
     assert len(b) == 256 and float((b.rew > 0).sum()) == 128
+    # each transition is marked as from the demonstrations or not (the actor's cloning reads the mark)
+    assert torch.equal(b.demo, (b.rew > 0).float())
+    trainer.schedule = BatchSchedule(0.0, 1, True)  # one replay batch, then one expert batch
+    assert float(trainer._batch(64).demo.sum()) == 0 and float(trainer._batch(64).demo.sum()) == 64
 
 
 def test_configs_validate_and_round_trip_through_toml(tmp_path):

@@ -8,7 +8,7 @@ import numpy as np
 import pytest
 import torch
 
-from hysteroguide.agents import SAC, BatchSchedule, ConfigError, SACConfig, Trainer, TransitionBuffer
+from hysteroguide.agents import SAC, ConfigError, SACConfig, TransitionBuffer
 from hysteroguide.agents.buffers import Batch
 
 torch.set_num_threads(1)
@@ -42,7 +42,8 @@ def test_the_actor_loss_is_the_sac_loss_plus_the_scaled_cloning_term():
         twin.policy.sample(batch.next_obs, twin.generator)  # the target's draw comes first
         a_new, _ = twin.policy.sample(batch.obs, twin.generator)
         q_abs = float(twin.q(batch.obs, a_new).min(0).values.abs().mean())
-    assert float(a["actor_loss"]) == pytest.approx(float(b["actor_loss"]) + 0.4 * q_abs * bc, rel=1e-5)
+    actor, plain_actor = float(a["actor_loss"].detach()), float(b["actor_loss"].detach())
+    assert actor == pytest.approx(plain_actor + 0.4 * q_abs * bc, rel=1e-5)
     assert "bc_loss" not in b
 
 
@@ -53,8 +54,8 @@ def test_only_demonstration_transitions_are_cloned():
     assert float(agent.modern_losses(batch)["bc_loss"]) == 0.0  # unmarked: not demonstrations
     half = Batch.cat(buffer(64, 2).sample(64, agent.generator).as_demo(), buffer(64, 3).sample(64, agent.generator))
     assert half.demo.tolist() == [1.0] * 64 + [0.0] * 64
-    mu = agent.policy.deterministic(half.obs)
-    per = (mu - half.act).pow(2).sum(1)
+    with torch.no_grad():
+        per = (agent.policy.deterministic(half.obs) - half.act).pow(2).sum(1)
     assert float(agent.modern_losses(half)["bc_loss"]) == pytest.approx(float(per[:64].mean()), rel=1e-5)
 
 
@@ -79,22 +80,10 @@ def test_cloning_alone_brings_the_mean_action_to_the_experts():
     for _ in range(400):
         strong.update(batch)
         none.update(batch)
-    err = {n: float((a.policy.deterministic(batch.obs) - batch.act).pow(2).sum(1).mean())
-           for n, a in (("strong", strong), ("none", none))}
+    with torch.no_grad():
+        err = {n: float((a.policy.deterministic(batch.obs) - batch.act).pow(2).sum(1).mean())
+               for n, a in (("strong", strong), ("none", none))}
     assert err["strong"] < 0.05 < err["none"]
-
-
-def test_the_trainer_marks_which_transitions_are_demonstrations():
-    demos, online = buffer(seed=1), buffer(seed=2)
-    demos.rew[:] = 1.0
-    online.rew[:] = -1.0
-    trainer = object.__new__(Trainer)  # only the batch logic: no env, no files
-    trainer.schedule, trainer.demos, trainer.replay = BatchSchedule(0.5, 0, True), demos, online
-    trainer.sampler, trainer.counts = torch.Generator().manual_seed(0), {"replay": 0, "expert": 0, "mixed": 0}
-    b = trainer._batch(256)
-    assert torch.equal(b.demo, (b.rew > 0).float()) and float(b.demo.sum()) == 128
-    trainer.schedule = BatchSchedule(0.0, 1, True)  # one replay batch, then one expert batch
-    assert float(trainer._batch(64).demo.sum()) == 0 and float(trainer._batch(64).demo.sum()) == 64
 
 
 def test_bad_cloning_settings_are_refused():
