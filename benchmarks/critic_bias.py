@@ -4,7 +4,9 @@
                                      [--gamma 0.99] [--json FILE]
 
 For each policy, one deterministic episode on each of the first ``--anatomies`` anatomies of a built bank split
-(reset seed ``evaluation.bank.anatomy_seed(0, index)``, as ``evaluate --anatomies`` seeds them). At every step t
+(reset seed ``evaluation.bank.anatomy_seed(0, index)``, as ``evaluate --anatomies`` seeds them); with ``--split
+own``, ``--anatomies`` episodes on the policy's own env (its anatomy, any randomised starts), seeded as the
+trainer's evaluations (``EVAL_SEED_BASE + i``). At every step t
 it takes the critic's Q(s_t, a_t) (the minimum over its members, as its targets do) of the action taken, and the
 discounted return that actually followed, G_t = sum_k gamma^k r_(t+k). The bias is Q - G, averaged over the
 episode's steps. A soft critic also counts the entropy bonus, which the deterministic episode does not collect:
@@ -49,14 +51,16 @@ def episode_bias(pol, critic, env, seed: int, gamma: float) -> dict:
 def main() -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--policy", action="append", required=True, help="a policy.pt with its critic (repeatable)")
-    ap.add_argument("--split", default="validation", help="train, validation or test")
-    ap.add_argument("--anatomies", type=int, default=8, help="the first N anatomies of the split")
+    ap.add_argument("--split", default="validation", help="train, validation or test; own: the policy's own env")
+    ap.add_argument("--anatomies", type=int, default=8, help="the first N anatomies of the split (own: N episodes)")
     ap.add_argument("--gamma", type=float, default=0.99, help="the discount of the returns (the runs': 0.99)")
     ap.add_argument("--json", type=Path)
     args = ap.parse_args()
     from hysteroguide.agents.policy import PolicyError, load_critic, load_policy
+    from hysteroguide.agents.trainer import EVAL_SEED_BASE
     from hysteroguide.anatomy import AnatomyError
     from hysteroguide.anatomy.bank import read_split
+    from hysteroguide.envs.settings import env_from_settings
     from hysteroguide.evaluation.bank import anatomy_seed, entry_env
 
     torch.set_num_threads(1)
@@ -64,13 +68,16 @@ def main() -> int:
         print(f"error: --gamma {args.gamma} must be in (0, 1)", file=sys.stderr)
         return 2
     try:
-        entries = read_split(args.split).entries
+        entries = None if args.split == "own" else read_split(args.split).entries
         loaded = [(p, load_policy(p), load_critic(p)) for p in args.policy]
     except (PolicyError, AnatomyError, ValueError) as exc:
         print(f"error: {exc}", file=sys.stderr)
         return 2
-    if not 1 <= args.anatomies <= len(entries):
+    if entries is not None and not 1 <= args.anatomies <= len(entries):
         print(f"error: --anatomies {args.anatomies}: the {args.split} split has {len(entries)}", file=sys.stderr)
+        return 2
+    if not 1 <= args.anatomies <= 10_000:
+        print(f"error: --anatomies {args.anatomies} must be in [1, 10000]", file=sys.stderr)
         return 2
     results = []
     for path, pol, critic in loaded:
@@ -78,10 +85,16 @@ def main() -> int:
         print(f"{'anatomy':>7} {'stratum':>7} {'outcome':>11} {'steps':>5} {'Q(s0)':>7} {'G(s0)':>7} "
               f"{'mean Q':>7} {'mean G':>7} {'mean Q-G':>8}")
         rows = []
-        for entry in entries[:args.anatomies]:
-            env = entry_env(pol.env_settings, entry)
-            row = {"anatomy": entry.index, "stratum": entry.difficulty.stratum,
-                   **episode_bias(pol, critic, env, anatomy_seed(0, entry.index), args.gamma)}
+        for i in range(args.anatomies):
+            if entries is None:  # the policy's own env, a start per episode
+                env, head = env_from_settings(pol.env_settings), {"anatomy": i, "stratum": "own"}
+                seed = EVAL_SEED_BASE + i
+            else:
+                entry = entries[i]
+                env, head = entry_env(pol.env_settings, entry), {"anatomy": entry.index,
+                                                                 "stratum": entry.difficulty.stratum}
+                seed = anatomy_seed(0, entry.index)
+            row = {**head, **episode_bias(pol, critic, env, seed, args.gamma)}
             env.close()
             rows.append(row)
             print(f"{row['anatomy']:7d} {row['stratum']:>7} {row['outcome']:>11} {row['steps']:5d} "
