@@ -95,6 +95,40 @@ def test_scripted_centreline_policy_succeeds(env, small_anatomy):
     assert traj.metadata["seed"] == 1 and traj.metadata["anatomy"]["target_tetrahedra"] == 500
 
 
+def test_the_last_checkpoint_is_paid_only_with_success(small_params, monkeypatch):
+    """A tip that passes the last checkpoint within a control step and slips back before it ends: not paid, not
+    a success, and the target still points at it (judged at a physics step, it was paid, and left the agent no
+    target: the late stalls of issue 13)."""
+    env = CervicalPassageEnv(small_params)
+    policy = CentrelinePolicy(env.anatomy)
+    obs, info = env.reset(seed=1)
+    n = len(env.anatomy.checkpoints)
+    while info["checkpoint_index"] < n - 1:
+        obs, _, term, trunc, info = env.step(policy(obs))
+        assert not (term or trunc)
+    sim, geo = env.sim, env.anatomy.geometry
+    past = geo.point(np.array([env.anatomy.checkpoint_arclength_m[-1] + 1e-3]))[0]  # in the cavity, past it
+    assert geo.cavity_level(past[None])[0] < 1.0
+    real_step, calls = sim.step, []
+
+    def slips_back(cmd):  # the first physics steps report the tip past the checkpoint; the step ends where it is
+        res = real_step(cmd)
+        calls.append(1)
+        return res._replace(tip_position=past) if len(calls) < env.config.frame_skip else res
+
+    monkeypatch.setattr(sim, "step", slips_back)
+    obs, reward, term, trunc, info = env.step(np.zeros(5, np.float32))
+    assert len(calls) == env.config.frame_skip and not term and info["outcome"] == "running"
+    assert info["reward_checkpoint"] == 0.0 and info["checkpoint_index"] == n - 1
+    assert np.linalg.norm(obs[6:9]) > 0  # the target vector still points at the last checkpoint
+    monkeypatch.undo()
+    while not (term or trunc):  # and the scripted passage still ends in success, paid once
+        obs, reward, term, trunc, info = env.step(policy(obs))
+    assert info["outcome"] == "success" and info["checkpoint_index"] == n
+    assert env.trajectory.checkpoint_index[-1] == n
+    env.close()
+
+
 def test_same_seed_same_episode(env):
     rng_actions = np.random.default_rng(7).uniform(-1, 1, (60, 5))
     results = []

@@ -115,6 +115,11 @@ class TrajectoryBuilder:
                                                 checkpoint_index), strict=True):
             self._phys[key].append(np.array(value, copy=True))
 
+    def amend_checkpoint_index(self, checkpoint_index: int) -> None:
+        """Set the checkpoint count of the last physics step recorded (a checkpoint judged at the end of a
+        control step, after its physics steps were recorded)."""
+        self._phys["checkpoint_index"][-1] = np.array(checkpoint_index, copy=True)
+
     def add_action(self, time_s: float, action: np.ndarray) -> None:
         self._ctrl["action_time_s"].append(float(time_s))
         self._ctrl["actions"].append(np.array(action, dtype=np.float64, copy=True))

@@ -123,8 +123,9 @@ class CervicalPassageEnv(gym.Env):
     at rest.
 
     ## Episode end
-    - Terminated, ``outcome="success"``: the last checkpoint (inside the cavity) is reached and the tip is in the
-      cavity.
+    - Terminated, ``outcome="success"``: at the end of a control step the tip is in the cavity and has reached the
+      last checkpoint (inside the cavity). That checkpoint is judged only then, so it is paid exactly when the
+      episode succeeds.
     - Terminated, ``outcome="unsafe_force"``: |F| exceeded ``unsafe_force_n`` (default 10 N) at a physics step.
     - Terminated, ``outcome="false_passage"`` / ``"perforation"``: the tissue failed (FEM backend,
       :mod:`hysteroguide.physics.failure`): a sustained tip force above the anatomy's failure threshold (cervix
@@ -334,8 +335,13 @@ class CervicalPassageEnv(gym.Env):
                 builder.metadata["failure"] = self._failure
                 break
         tip = self.sim.scope_pose().tip_position
-        if outcome == "running" and self._checkpoint_index == len(self.anatomy.checkpoints) \
-                and tip_reached_cavity(self.anatomy, tip):
+        if outcome == "running" and self._checkpoint_index == len(self.anatomy.checkpoints) - 1 \
+                and self._advance_checkpoints(tip, last=True):
+            # the last checkpoint and success are judged together, on the step's final tip: judged at a physics
+            # step, the tip could pass it and slip back before the step ended -- paid, not a success, and then
+            # no target left to steer by (the stall of the fast preset's late collapse, issue 13)
+            reached += 1
+            builder.amend_checkpoint_index(self._checkpoint_index)
             outcome = "success"
         truncated = outcome == "running" and self.sim.time_s >= self.config.max_episode_time_s - 1e-9
         if truncated:
@@ -357,12 +363,13 @@ class CervicalPassageEnv(gym.Env):
         return self._observation(), float(reward), terminated, truncated, self._info(terms)
 
     # --- helpers ------------------------------------------------------------------------------------------
-    def _advance_checkpoints(self, tip: np.ndarray) -> int:
+    def _advance_checkpoints(self, tip: np.ndarray, *, last: bool = False) -> int:
         """Count the next checkpoint if the tip has just passed it along the canal (at most one per physics
-        step: at the action limit the tip moves 0.2 mm per step, the checkpoints are millimetres apart)."""
+        step: at the action limit the tip moves 0.2 mm per step, the checkpoints are millimetres apart). The
+        last one (in the cavity) only with ``last``: at the end of a control step, with the success test."""
         cps = self.anatomy.checkpoint_arclength_m
         i = self._checkpoint_index
-        if i >= len(cps):
+        if i >= len(cps) or (i == len(cps) - 1) != last:
             return 0
         s, dist = self.anatomy.geometry.project(tip.reshape(1, 3))
         tol = self.config.checkpoint_tolerance_mm * 1e-3
@@ -370,7 +377,7 @@ class CervicalPassageEnv(gym.Env):
             return 0
         if dist[0] > float(self.anatomy.geometry.lumen_radius(s)[0]) + 2e-3:
             return 0  # (the lumen radius costs ~0.8 ms: only asked inside the window)
-        if i == len(cps) - 1 and not tip_reached_cavity(self.anatomy, tip):
+        if last and not tip_reached_cavity(self.anatomy, tip):
             return 0  # the last one, in the cavity, counts only with the success test: until then its
             # distance term keeps pulling (else an agent could stop 0.5 mm short, owing nothing)
         self._checkpoint_index += 1

@@ -32,7 +32,8 @@ from ..anatomy import AnatomyParams
 
 DEFAULT_PRESET = "fast"
 POLICY_FILE = "policy.pt"
-POLICY_CACHE_FORMAT = 1  # bumped when what a cached run holds changes
+POLICY_CACHE_FORMAT = 2  # bumped when what a cached run holds changes (2: trained on the env whose last
+# checkpoint is judged with success at the end of a control step)
 
 Progress = Callable[[str, dict[str, Any]], None]
 """``progress(stage, info)``: ``stage`` is "cohort" (info: the finished expert trial's ``expert``, ``trial``,

@@ -22,8 +22,9 @@ from ..physics.tissue import TissueModel
 from .cohort import EXPERTS
 from .trials import Mapper, expert_config, run_cohort
 
-COHORT_CACHE_FORMAT = 4  # bumped when the env's rewards or observations change (2: the last checkpoint; 3: the
-# env config, hence the tissue model, in the key; 4: the experts' traits and the tissue model's parameters too)
+COHORT_CACHE_FORMAT = 5  # bumped when the env's rewards or observations change (2: the last checkpoint; 3: the
+# env config, hence the tissue model, in the key; 4: the experts' traits and the tissue model's parameters too;
+# 5: the last checkpoint judged with success at the end of a control step)
 
 PAPER_EXPERTS = {  # seed paper, Results: medians ± SD of 5 clinicians x 5 trials
     "max_force_N": (1.32, 0.79),
