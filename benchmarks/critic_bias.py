@@ -64,6 +64,9 @@ def main() -> int:
     from hysteroguide.evaluation.bank import anatomy_seed, entry_env
 
     torch.set_num_threads(1)
+    if args.split not in ("train", "validation", "test", "own"):
+        print(f"error: --split {args.split!r}: choose one of train, validation, test, own", file=sys.stderr)
+        return 2
     if not 0.0 < args.gamma < 1.0:
         print(f"error: --gamma {args.gamma} must be in (0, 1)", file=sys.stderr)
         return 2

@@ -335,8 +335,7 @@ class CervicalPassageEnv(gym.Env):
                 builder.metadata["failure"] = self._failure
                 break
         tip = self.sim.scope_pose().tip_position
-        if outcome == "running" and self._checkpoint_index == len(self.anatomy.checkpoints) - 1 \
-                and self._advance_checkpoints(tip, last=True):
+        if outcome == "running" and self._advance_checkpoints(tip, last=True):
             # the last checkpoint and success are judged together, on the step's final tip: judged at a physics
             # step, the tip could pass it and slip back before the step ended -- paid, not a success, and then
             # no target left to steer by (the stall of the fast preset's late collapse, issue 13)
