@@ -1,6 +1,8 @@
 """SAC gradient-update benchmark: our updates/s vs Stable-Baselines3 SAC, same networks, batch and threads.
 
     python benchmarks/sac_update.py [--json FILE] [--updates 2000] [--threads 1]
+    python benchmarks/sac_update.py --user [--updates 50] [--json FILE]
+
 
 Both learners get the cervical-passage spaces (12 observations, 5 actions), 2 hidden layers x 128 for the
 actor and each critic, twin Q, a learned temperature, batch 256, Adam 3e-4, and a replay buffer pre-filled with
@@ -8,6 +10,10 @@ the same 20 000 random transitions; no environment runs. Each is timed over ``--
 warm-up updates, median of 3 repetitions, in one process with ``torch.set_num_threads(--threads)``. Rows:
 ``impl`` (ours: modern = the same algorithm as SB3; fast = the fast preset's LayerNorm critics; paper = V + Q
 + pi), ``updates_per_second``.
+
+``--user``: the ``fast-user`` preset's update (the image encoder, DrQ's shift) on random 64 px RGB batches of 128
+and 256, with the image read as it is (pool 1) or averaged over 2 x 2 and 4 x 4 blocks, beside the fast preset's
+state update: rows ``impl``, ``ms_per_update``. The buffers hold the pooled images, so a batch is drawn pooled.
 """
 
 from __future__ import annotations
@@ -80,17 +86,74 @@ def time_sb3(data, updates: int) -> float:
     return updates / (time.perf_counter() - t)
 
 
+def time_user(pool: int, batch: int, updates: int) -> float:
+    """ms per update of the fast-user preset's SAC, the image pooled over ``pool`` x ``pool`` blocks."""
+    from hysteroguide.agents.buffers import Batch
+    from hysteroguide.agents.encoders import PixelObs
+
+    px = PRESETS["fast-user"].sac.image_px
+    shift = max(1, PRESETS["fast-user"].sac.image_shift_px * PRESETS["fast-user"].sac.image_pool // pool)
+    cfg = PRESETS["fast-user"].replace(**{"sac.image_pool": pool, "sac.batch_size": batch,
+                                          "sac.image_shift_px": shift}).sac
+    agent = SAC(9, ACT_DIM, cfg, seed=0, image_shape=(px, px, 3))
+    g = torch.Generator().manual_seed(0)
+    side = px // pool
+
+    def obs() -> PixelObs:
+        return PixelObs(torch.randint(0, 256, (batch, side, side, 3), dtype=torch.uint8, generator=g),
+                        torch.randn(batch, 9, generator=g))
+
+    b = Batch(obs(), torch.rand(batch, ACT_DIM, generator=g) * 2 - 1, torch.randn(batch, generator=g), obs(),
+              torch.zeros(batch))
+    for _ in range(3):
+        agent.update(b)
+    t = time.perf_counter()
+    for _ in range(updates):
+        agent.update(b)
+    return 1e3 * (time.perf_counter() - t) / updates
+
+
+def main_user(args) -> int:
+    rows = []
+    state = SAC(OBS_DIM, ACT_DIM, PRESETS["fast"].sac, seed=0)
+    buf = TransitionBuffer.from_arrays(*random_data())
+    gen = torch.Generator().manual_seed(0)
+    t = time.perf_counter()
+    for _ in range(args.updates):
+        state.update(buf.sample(BATCH, gen))
+    rows.append({"impl": "fast preset, 12-number state, batch 256", "ms_per_update":
+                 1e3 * (time.perf_counter() - t) / args.updates})
+    for batch in (128, 256):
+        for pool in (1, 2, 4):
+            px = PRESETS["fast-user"].sac.image_px // pool
+            rows.append({"impl": f"fast-user, {px} px (pool {pool}), batch {batch}", "pool": pool, "batch": batch,
+                         "ms_per_update": time_user(pool, batch, args.updates)})
+    print(f"{'impl':46s} {'ms/update':>10s}   ({args.threads} thread(s), torch {torch.__version__}, "
+          f"{platform.machine()})")
+    for r in rows:
+        print(f"{r['impl']:46s} {r['ms_per_update']:10.1f}")
+    if args.json:
+        from hysteroguide._io import write_json
+
+        write_json(args.json, {"machine": platform.platform(), "cpu_count": os.cpu_count(), "threads": args.threads,
+                               "updates": args.updates, "torch": torch.__version__, "rows": rows})
+    return 0
+
+
 def main() -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--json", type=Path)
     ap.add_argument("--updates", type=int, default=2000)
     ap.add_argument("--threads", type=int, default=1)
     ap.add_argument("--repeats", type=int, default=3)
+    ap.add_argument("--user", action="store_true", help="time the fast-user preset's image update instead")
     args = ap.parse_args()
     if args.updates < 1 or args.threads < 1 or args.repeats < 1:
         print("error: --updates, --threads and --repeats must be >= 1", file=sys.stderr)
         return 2
     torch.set_num_threads(args.threads)
+    if args.user:
+        return main_user(args)
     data = random_data()
     modern = SACConfig(variant="modern", n_critics=2, critic_subset=2, layer_norm=False, learn_alpha=True)
     impls = {"ours (modern)": lambda: time_ours(modern, data, args.updates),

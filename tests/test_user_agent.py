@@ -11,7 +11,8 @@ from typer.testing import CliRunner
 
 from hysteroguide.agents import PRESETS, SAC, PolicyError, Trainer, load_checkpoint, load_policy, read_metrics
 from hysteroguide.agents.buffers import Batch, ImageTransitionBuffer
-from hysteroguide.agents.encoders import PixelEncoder, PixelObs, random_shift, shift_images
+from hysteroguide.agents.config import ConfigError
+from hysteroguide.agents.encoders import PixelEncoder, PixelObs, pool_image, random_shift, shift_images
 from hysteroguide.cli import app
 from hysteroguide.datasets import render_demo_images
 from hysteroguide.envs import EnvConfig
@@ -31,7 +32,8 @@ def pixel_batch(n: int, seed: int = 0) -> Batch:
 
 
 def user_agent(**sac) -> SAC:
-    cfg = PRESETS["fast-user"].replace(**{f"sac.{k}": v for k, v in sac.items()})
+    """The fast-user preset's agent reading the 64 px image as it is (the preset pools it; tests below)."""
+    cfg = PRESETS["fast-user"].replace(**{f"sac.{k}": v for k, v in {"image_pool": 1, **sac}.items()})
     return SAC(9, 5, cfg.sac, seed=0, image_shape=(PX, PX, 3))
 
 
@@ -66,6 +68,51 @@ def test_one_update_changes_the_conv_weights_and_stays_deterministic():
     b.update(batch)
     assert any(not torch.equal(x, p) for x, p in zip(before, a.encoder.parameters(), strict=True))
     assert torch.equal(a.parameters_vector(), b.parameters_vector())
+
+
+# --- pooling: the encoder reads the image averaged over k x k blocks ------------------------------------------
+def test_pooling_is_the_mean_of_each_block_in_the_images_dtype():
+    img = np.zeros((2, 8, 8, 3), np.uint8)
+    img[0, :4, :4] = 200  # one block bright
+    img[0, 4:, 4:, 1] = [[0, 1, 2, 3]] * 4  # a block whose mean is 1.5 in channel 1: rounded to 2
+    img[1] = 255
+    out = pool_image(img, 4)
+    assert out.shape == (2, 2, 2, 3) and out.dtype == np.uint8
+    assert np.all(out[0, 0, 0] == 200) and np.all(out[0, 0, 1] == 0) and np.all(out[0, 1, 0] == 0)
+    assert out[0, 1, 1].tolist() == [0, 2, 0] and np.all(out[1] == 255)
+    depth = np.arange(16, dtype=np.float32).reshape(4, 4, 1)
+    assert np.allclose(pool_image(depth, 2)[..., 0], [[2.5, 4.5], [10.5, 12.5]])  # floats are not rounded
+    assert pool_image(img, 1) is img
+    with pytest.raises(ValueError, match="cannot be pooled"):
+        pool_image(img[:, :6], 4)
+
+
+def test_a_pooling_encoder_reads_the_pooled_image_and_its_spec_keeps_the_pool():
+    enc = PixelEncoder((PX, PX, 3), 9, pool=4)
+    assert enc.input_shape == (16, 16, 3)
+    obs = {"image": np.random.default_rng(0).integers(0, 256, (PX, PX, 3), dtype=np.uint8),
+           "pose": np.arange(6, dtype=np.float32), "force": np.ones(3, np.float32)}
+    o = enc.observe(obs)
+    assert o.image.shape == (1, 16, 16, 3) and np.array_equal(o.image[0].numpy(), pool_image(obs["image"], 4))
+    assert enc(o).shape == (1, enc.out_dim)
+    again = PixelEncoder.from_spec(enc.spec())
+    assert again.pool == 4 and again.input_shape == enc.input_shape
+    old = {k: v for k, v in enc.spec().items() if k != "pool"}  # a policy file from before image_pool
+    assert PixelEncoder.from_spec(old).pool == 1
+    with pytest.raises(ValueError, match="pool"):
+        PixelEncoder((PX, PX, 3), 9, pool=3)
+    with pytest.raises(ConfigError, match="image_pool"):
+        PRESETS["fast-user"].replace(**{"sac.image_pool": 3})
+
+
+def test_a_pooling_buffer_stores_the_pooled_frames():
+    buf = ImageTransitionBuffer(4, (16, 16, 3), torch.uint8, 9, 5, pool=4)
+    o0, o1 = _obs(10), _obs(20)
+    o1["image"][:4, :4] = 0  # the first block dark
+    buf.add(o0, np.zeros(5), 1.0, o1, False)
+    b = buf.sample(1, torch.Generator().manual_seed(0))
+    assert b.obs.image.shape == (1, 16, 16, 3) and torch.all(b.obs.image == 10)
+    assert b.next_obs.image[0, 0, 0, 0] == 0 and b.next_obs.image[0, 1, 1, 0] == 20
 
 
 # --- DrQ's random shift -----------------------------------------------------------------------------------

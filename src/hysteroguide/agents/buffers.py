@@ -16,7 +16,7 @@ from typing import Any
 import numpy as np
 import torch
 
-from .encoders import PixelObs, proprio_of
+from .encoders import PixelObs, pool_image, proprio_of
 
 
 @dataclass(frozen=True)
@@ -131,11 +131,13 @@ class ImageTransitionBuffer:
     frame of each episode, for episodes of 4 or more steps). Frames are allocated as they are first needed
     (doubling), so a large capacity costs memory only when filled. When a frame is overwritten, the oldest
     transitions that still refer to it are dropped first, so every live transition's frames are its own.
+    With ``pool`` > 1, :meth:`add` stores each image averaged over pool x pool blocks
+    (:func:`~.encoders.pool_image`); ``image_shape`` is then the pooled shape.
     """
 
     def __init__(self, capacity: int, image_shape: tuple[int, ...], image_dtype: torch.dtype, proprio_dim: int,
-                 act_dim: int, frame_capacity: int | None = None) -> None:
-        self.capacity = int(capacity)
+                 act_dim: int, frame_capacity: int | None = None, pool: int = 1) -> None:
+        self.capacity, self.pool = int(capacity), int(pool)
         self.frame_capacity = max(2, int(frame_capacity or self.capacity + max(1, self.capacity // 4)))
         self.image_shape, self.image_dtype = tuple(image_shape), image_dtype
         self.frames = torch.zeros((min(self.frame_capacity, 1024), *self.image_shape), dtype=image_dtype)
@@ -181,7 +183,7 @@ class ImageTransitionBuffer:
 
     def add(self, obs: dict[str, np.ndarray], act: np.ndarray, rew: float, next_obs: dict[str, np.ndarray],
             terminated: bool) -> None:
-        image = torch.as_tensor(np.ascontiguousarray(obs["image"]))
+        image = torch.as_tensor(np.ascontiguousarray(pool_image(obs["image"], self.pool)))
         proprio = torch.as_tensor(proprio_of(obs))
         last = self._last_next
         if last is not None and torch.equal(self.frames[last[0]], image) and torch.equal(last[1], proprio):
@@ -189,7 +191,7 @@ class ImageTransitionBuffer:
         else:
             obs_f = self._write_frame(image)
         next_proprio = torch.as_tensor(proprio_of(next_obs))
-        next_f = self._write_frame(torch.as_tensor(np.ascontiguousarray(next_obs["image"])))
+        next_f = self._write_frame(torch.as_tensor(np.ascontiguousarray(pool_image(next_obs["image"], self.pool))))
         self._last_next = (next_f, next_proprio)
         i = self.ptr
         self.obs_frame[i], self.next_frame[i] = obs_f, next_f

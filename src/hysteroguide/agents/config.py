@@ -11,9 +11,10 @@ Three presets (``PRESETS``):
   stops once 3 evaluations in a row succeeded on every start (past ~70 episodes its Q values kept growing and the
   policy began to stall before the cavity).
 - ``fast-user`` -- ``fast`` on the user observation (issue 15): the endoscope image, the pose and the force, no
-  checkpoint; a CNN encoder trained by the critic, DrQ's random shifts (see :class:`SACConfig`).
+  checkpoint; a CNN encoder trained by the critic on the image averaged to 16 px, DrQ's random shifts, two
+  updates per env step (see :class:`SACConfig` and the preset's comment).
 
-Both are TOML round-trippable (:func:`config_to_toml`, :func:`config_from_toml`); every run writes its resolved
+All are TOML round-trippable (:func:`config_to_toml`, :func:`config_from_toml`); every run writes its resolved
 config beside its results.
 """
 
@@ -48,7 +49,9 @@ class SACConfig:
     ``observation="user"`` (issue 15): the agent sees the user observation (the endoscope image of
     ``image_px`` pixels, the pose, the force; no checkpoint), through a small CNN encoder
     (:class:`~.encoders.PixelEncoder`, ``encoder_features`` image features) trained by the critic, with DrQ's
-    random shift of +-``image_shift_px`` pixels on every sampled batch (Kostrikov et al. 2020: 4). Modern
+    random shift of +-``image_shift_px`` pixels on every sampled batch (Kostrikov et al. 2020: 4). With
+    ``image_pool`` = k > 1 the agent reads the image averaged over k x k blocks (64 px -> 16 px at k = 4), once
+    per observation, before it is stored, augmented or encoded; the shift is then in those coarser pixels. Modern
     variant only.
     """
 
@@ -70,6 +73,7 @@ class SACConfig:
     image_px: int = 64  # the user observation's image (EnvConfig.camera_observation_px), 64-128
     encoder_features: int = 50  # the encoder's image features (SAC-AE, DrQ: 50)
     image_shift_px: int = 0  # DrQ's random shift, +- pixels with replicate padding (0: no augmentation)
+    image_pool: int = 1  # the agent reads the image averaged over k x k blocks (1: as the env gives it)
     # the actor's behaviour cloning on demonstration transitions, times the batch's mean |Q| (0: none; TD3+BC,
     # Fujimoto & Gu 2021, weigh it as 1/alpha = 1/2.5 = 0.4); modern variant only
     bc_weight: float = 0.0
@@ -81,6 +85,9 @@ class SACConfig:
         _check_int(self, "image_px", 64, 128)
         _check_int(self, "encoder_features", 1, 1024)
         _check_int(self, "image_shift_px", 0, 16)
+        _check_int(self, "image_pool", 1, 16)
+        if self.image_px % self.image_pool:
+            raise ConfigError(f"SACConfig.image_pool={self.image_pool} must divide image_px={self.image_px}")
         if self.observation == "user" and self.variant != "modern":
             raise ConfigError("SACConfig.observation='user' needs variant='modern' (the image encoder is trained "
                               "by the twin-Q critic)")
@@ -300,14 +307,15 @@ PRESETS: dict[str, TrainConfig] = {
 }
 # fast-user (issue 15): the fast preset's SAC and schedule (1000 demo updates, 50/50 demo/online batches, the
 # evaluation and stopping rule) on the user observation (64 px RGB + pose + force) with the CNN encoder and DrQ's
-# +-4 px shifts; two changes for one CPU core: batches of 128 and one update per env step (an update through the
-# encoder takes ~0.2 s at 128, ~0.4 s at 256 on this machine, so fast's UTD 4 at 256 would be ~1.6 s per env
-# step), and a smaller replay buffer, since each transition holds an image (12.3 MB per 1000 transitions; 100
-# episodes of at most 600 steps fit)
+# random shift. The encoder reads the image averaged over 4 x 4 blocks (16 px; the shift +-1 of those pixels, the
+# +-4 of 64 px), because one CPU core cannot pay for 64 px: an update at batch 256 took ~0.42 s at 64 px and
+# ~0.03-0.05 s at 16 px on this machine (python benchmarks/sac_update.py --user), the state agent's ~0.018 s.
+# Two updates per env step (fast: 4; UTD 2 ranked next to it, README "Why these options"), and a
+# smaller replay buffer than fast's, since each transition holds an image (768 bytes pooled)
 PRESETS["fast-user"] = TrainConfig(
-    dataclasses.replace(PRESETS["fast"].sac, observation="user", image_px=64, encoder_features=50, image_shift_px=4,
-                        batch_size=128),
-    dataclasses.replace(PRESETS["fast"].schedule, updates_per_round=1, buffer_size=100_000), "fast-user")
+    dataclasses.replace(PRESETS["fast"].sac, observation="user", image_px=64, encoder_features=50, image_shift_px=1,
+                        image_pool=4),
+    dataclasses.replace(PRESETS["fast"].schedule, updates_per_round=2, buffer_size=100_000), "fast-user")
 
 
 def preset(name: str) -> TrainConfig:

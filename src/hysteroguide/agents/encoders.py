@@ -61,9 +61,22 @@ def proprio_dim(space) -> int:
     return int(sum(np.prod(space[k].shape) for k in PROPRIO_KEYS))
 
 
-def pixel_obs(obs: dict[str, np.ndarray]) -> PixelObs:
-    """One user observation as a batch of one."""
-    return PixelObs(torch.as_tensor(np.ascontiguousarray(obs["image"])).unsqueeze(0),
+def pool_image(image: np.ndarray, k: int) -> np.ndarray:
+    """``image`` (..., H, W, C) averaged over k x k blocks: (..., H/k, W/k, C) in the same dtype (uint8 rounded to
+    the nearest level). A box filter before the subsampling, so no pixel's value is dropped (an anti-aliased
+    downsample; rendering at the small size instead would alias the canal's edges). ``k = 1`` returns it as is."""
+    if k == 1:
+        return image
+    *lead, h, w, c = image.shape
+    if h % k or w % k:
+        raise ValueError(f"an image of {h} x {w} px cannot be pooled over {k} x {k} blocks")
+    blocks = image.reshape(*lead, h // k, k, w // k, k, c).astype(np.float32).mean(axis=(-4, -2))
+    return np.rint(blocks).astype(np.uint8) if image.dtype == np.uint8 else blocks.astype(image.dtype)
+
+
+def pixel_obs(obs: dict[str, np.ndarray], pool: int = 1) -> PixelObs:
+    """One user observation as a batch of one (its image pooled over ``pool`` x ``pool`` blocks)."""
+    return PixelObs(torch.as_tensor(np.ascontiguousarray(pool_image(obs["image"], pool))).unsqueeze(0),
                     torch.as_tensor(proprio_of(obs)).unsqueeze(0))
 
 
@@ -92,19 +105,26 @@ def random_shift(images: torch.Tensor, pad: int, generator: torch.Generator) -> 
 
 
 class PixelEncoder(nn.Module):
-    """Image (B, H, W, C) + proprio (B, P) -> features (B, ``feature_dim`` + P).
+    """Image (B, H/pool, W/pool, C) + proprio (B, P) -> features (B, ``feature_dim`` + P).
 
     conv 3x3 stride 2 (16) -> conv 3x3 stride 2 (32) -> conv 3x3 stride 2 (32), ReLU after each, then
     Linear -> LayerNorm -> tanh to ``feature_dim`` (SAC-AE's head), then the proprio numbers appended unchanged.
     Pixels are scaled by ``1 / image_scale`` (255 for uint8 RGB; the far plane for depth in metres).
+    ``image_shape`` is the env's image (H, W, C); with ``pool`` > 1 the encoder reads it averaged over pool x pool
+    blocks (:func:`pool_image`, done by :meth:`observe` and by the buffers, once per observation), and
+    ``input_shape`` is that pooled shape.
     """
 
     def __init__(self, image_shape: tuple[int, int, int], proprio_dim: int, feature_dim: int = 50,
-                 image_scale: float = 255.0) -> None:
+                 image_scale: float = 255.0, pool: int = 1) -> None:
         super().__init__()
         h, w, c = image_shape
+        if pool < 1 or h % pool or w % pool:
+            raise ValueError(f"pool={pool} must be a positive divisor of the image's {h} x {w} px")
         self.image_shape, self.proprio_dim, self.feature_dim = tuple(image_shape), proprio_dim, feature_dim
-        self.image_scale = float(image_scale)
+        self.image_scale, self.pool = float(image_scale), int(pool)
+        self.input_shape = (h // pool, w // pool, c)
+        h, w = self.input_shape[:2]
         self.convs = nn.Sequential(nn.Conv2d(c, 16, 3, stride=2), nn.ReLU(), nn.Conv2d(16, 32, 3, stride=2),
                                    nn.ReLU(), nn.Conv2d(32, 32, 3, stride=2), nn.ReLU(), nn.Flatten())
         with torch.no_grad():
@@ -115,6 +135,10 @@ class PixelEncoder(nn.Module):
     def out_dim(self) -> int:
         return self.feature_dim + self.proprio_dim
 
+    def observe(self, obs: dict[str, np.ndarray]) -> PixelObs:
+        """One user observation of the env, as this encoder reads it (a batch of one, the image pooled)."""
+        return pixel_obs(obs, self.pool)
+
     def forward(self, obs: PixelObs) -> torch.Tensor:
         x = obs.image.permute(0, 3, 1, 2).contiguous().to(torch.float32).div_(self.image_scale)  # NHWC -> NCHW
         return torch.cat([self.head(self.convs(x)), obs.proprio], dim=-1)
@@ -122,12 +146,12 @@ class PixelEncoder(nn.Module):
     def spec(self) -> dict:
         """What rebuilds this encoder (stored in policy files)."""
         return {"image_shape": list(self.image_shape), "proprio_dim": self.proprio_dim,
-                "feature_dim": self.feature_dim, "image_scale": self.image_scale}
+                "feature_dim": self.feature_dim, "image_scale": self.image_scale, "pool": self.pool}
 
     @classmethod
     def from_spec(cls, spec: dict) -> PixelEncoder:
         return cls(tuple(int(v) for v in spec["image_shape"]), int(spec["proprio_dim"]), int(spec["feature_dim"]),
-                   float(spec["image_scale"]))
+                   float(spec["image_scale"]), int(spec.get("pool", 1)))  # files before image_pool: 1
 
 
 def augment(obs: PixelObs, pad: int, generator: torch.Generator) -> PixelObs:
@@ -135,5 +159,5 @@ def augment(obs: PixelObs, pad: int, generator: torch.Generator) -> PixelObs:
     return PixelObs(random_shift(obs.image, pad, generator), obs.proprio)
 
 
-__all__ = ["PROPRIO_KEYS", "PixelEncoder", "PixelObs", "augment", "pixel_obs", "proprio_dim", "proprio_of",
-           "random_shift", "shift_images"]
+__all__ = ["PROPRIO_KEYS", "PixelEncoder", "PixelObs", "augment", "pixel_obs", "pool_image", "proprio_dim",
+           "proprio_of", "random_shift", "shift_images"]

@@ -16,7 +16,7 @@ import torch
 
 from .buffers import ImageTransitionBuffer
 from .config import TrainConfig
-from .encoders import PROPRIO_KEYS, proprio_dim
+from .encoders import PROPRIO_KEYS, pool_image, proprio_dim
 from .sac import SAC
 
 
@@ -36,6 +36,7 @@ def image_agent(env: gym.Env, config: TrainConfig, demos: Any, error: type[Value
     n_proprio, act_dim = proprio_dim(space), int(np.prod(env.action_space.shape))
     scale = 255.0 if image.dtype == np.uint8 else float(np.max(image.high))
     agent = SAC(n_proprio, act_dim, c, seed=s.seed, image_shape=tuple(image.shape), image_scale=scale)
+    stored = agent.encoder.input_shape  # what the buffers hold: the image as the encoder reads it (pooled)
     demo_buffer = None
     if demos is not None and s.uses_demos:
         if not hasattr(demos, "images"):
@@ -46,9 +47,9 @@ def image_agent(env: gym.Env, config: TrainConfig, demos: Any, error: type[Value
             raise error(f"the image demos ({demos.images.shape[1:]} {demos.images.dtype}, {demos.proprio.shape[1:]}, "
                         f"actions {demos.actions.shape[1:]}) do not fit the environment ({image.shape} "
                         f"{image.dtype}, ({n_proprio},), ({act_dim},))")
-        demo_buffer = ImageTransitionBuffer.from_frames(demos.images, demos.proprio, demos.obs_frame,
-                                                        demos.next_frame, demos.actions, demos.rewards,
-                                                        demos.terminations)
-    replay = ImageTransitionBuffer(s.buffer_size, tuple(image.shape), torch.from_numpy(np.zeros(0, image.dtype)).dtype,
-                                   n_proprio, act_dim)
+        demo_buffer = ImageTransitionBuffer.from_frames(pool_image(demos.images, c.image_pool), demos.proprio,
+                                                        demos.obs_frame, demos.next_frame, demos.actions,
+                                                        demos.rewards, demos.terminations)
+    replay = ImageTransitionBuffer(s.buffer_size, stored, torch.from_numpy(np.zeros(0, image.dtype)).dtype,
+                                   n_proprio, act_dim, pool=c.image_pool)
     return agent, demo_buffer, replay

@@ -26,7 +26,7 @@ import numpy as np
 import torch
 
 from .._io import write_with
-from .encoders import PROPRIO_KEYS, PixelEncoder, pixel_obs, proprio_dim
+from .encoders import PROPRIO_KEYS, PixelEncoder, proprio_dim
 from .networks import QEnsemble, TanhGaussianPolicy, ValueNetwork
 
 if TYPE_CHECKING:
@@ -131,7 +131,7 @@ class TrainedPolicy:
     @torch.no_grad()
     def __call__(self, obs: np.ndarray | dict[str, np.ndarray]) -> np.ndarray:
         if self.encoder is not None:
-            o = self.encoder(pixel_obs(obs))
+            o = self.encoder(self.encoder.observe(obs))
         else:
             o = torch.as_tensor(np.asarray(obs, dtype=np.float32)).unsqueeze(0)
         return self.net.deterministic(o).squeeze(0).numpy().astype(np.float32)

@@ -20,7 +20,7 @@ import torch
 
 from .buffers import Batch
 from .config import SACConfig
-from .encoders import PixelEncoder, PixelObs, augment, pixel_obs
+from .encoders import PixelEncoder, PixelObs, augment
 from .networks import QEnsemble, TanhGaussianPolicy, ValueNetwork
 
 
@@ -46,7 +46,8 @@ class SAC:
             self.encoder = None
             in_dim = obs_dim
             if self.image_shape is not None:
-                self.encoder = PixelEncoder(self.image_shape, obs_dim, c.encoder_features, image_scale)
+                self.encoder = PixelEncoder(self.image_shape, obs_dim, c.encoder_features, image_scale,
+                                            c.image_pool)
                 in_dim = self.encoder.out_dim
             self.policy = TanhGaussianPolicy(in_dim, act_dim, c.hidden_sizes, c.log_std_min, c.log_std_max)
             self.q = QEnsemble(in_dim, act_dim, c.hidden_sizes, c.n_critics, layer_norm=c.layer_norm)
@@ -81,7 +82,7 @@ class SAC:
     @torch.no_grad()
     def act(self, obs: np.ndarray | dict[str, np.ndarray], deterministic: bool = False) -> np.ndarray:
         if self.encoder is not None:
-            o = self.encoder(pixel_obs(obs))
+            o = self.encoder(self.encoder.observe(obs))
         else:
             o = torch.as_tensor(np.asarray(obs, dtype=np.float32)).unsqueeze(0)
         a = self.policy.deterministic(o) if deterministic else self.policy.sample(o, self.generator)[0]
