@@ -1,0 +1,76 @@
+"""Does an agent without the target vector stall? The fast preset on the paper state with the target vector (the
+next checkpoint minus the tip, indices 6-8) zeroed, in the env and in the demonstrations (issue 15).
+
+The user observation holds no checkpoint: the pose, the force and the endoscope image. This experiment takes the
+image away too and keeps the paper state's pose and force, so it separates what the missing target costs from
+what the image pathway costs. Default anatomy, randomised starts, the default cohort as demonstrations (their
+target zeroed alike), the stopping rule off; the run folder is the trainer's (``metrics.jsonl``: the outcome and
+checkpoints of every episode, the evaluations every 10 episodes on 5 fixed starts, the critic's mean Q).
+
+    python benchmarks/no_target.py --out RUN [--episodes 30] [--seed 0]
+"""
+
+from __future__ import annotations
+
+import argparse
+import dataclasses
+import sys
+import time
+from collections import Counter
+from pathlib import Path
+
+import gymnasium as gym
+import numpy as np
+import torch
+
+TARGET = slice(6, 9)  # the paper state's target vector (envs/cervical_passage.py)
+
+
+class NoTarget(gym.ObservationWrapper):
+    """The paper state with its target vector zeroed."""
+
+    def observation(self, obs: np.ndarray) -> np.ndarray:
+        out = np.array(obs, dtype=np.float32)
+        out[TARGET] = 0.0
+        return out
+
+
+def main() -> int:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--out", type=Path, required=True)
+    ap.add_argument("--episodes", type=int, default=30)
+    ap.add_argument("--seed", type=int, default=0)
+    args = ap.parse_args()
+    if args.out.exists():
+        print(f"error: --out {args.out} exists; choose a new folder", file=sys.stderr)
+        return 2
+    torch.set_num_threads(1)
+    from hysteroguide.agents import PRESETS, Trainer, read_metrics
+    from hysteroguide.anatomy import AnatomyParams
+    from hysteroguide.datasets import load_demos
+    from hysteroguide.envs.cervical_passage import CervicalPassageEnv
+    from hysteroguide.experts.generate import default_demos
+
+    params = AnatomyParams()
+    tr = load_demos(default_demos(params)).transitions()  # the cached cohort (made once if missing)
+    obs, nxt = tr.observations.copy(), tr.next_observations.copy()
+    obs[:, TARGET] = 0.0
+    nxt[:, TARGET] = 0.0
+    tr = dataclasses.replace(tr, observations=obs, next_observations=nxt)
+    cfg = PRESETS["fast"].replace(**{"schedule.episodes": args.episodes, "schedule.seed": args.seed,
+                                     "schedule.stop_after_perfect_evals": 0})
+    t = time.perf_counter()
+    Trainer(cfg, args.out, NoTarget(CervicalPassageEnv()), demos=tr, tensorboard=False).run()
+    rows = [r for r in read_metrics(args.out) if "rollout/outcome" in r]
+    outcomes = dict(Counter(r["rollout/outcome"] for r in rows))
+    print(f"{len(rows)} episodes in {time.perf_counter() - t:.0f} s: {outcomes}")
+    print("successes at episodes", [r["episode"] for r in rows if r["rollout/success"]])
+    print("time limits by checkpoints reached",
+          dict(Counter(r["rollout/checkpoints"] for r in rows if r["rollout/outcome"] == "time_limit")))
+    print("evaluations (episode, success)", [(r["episode"], r["eval/success_rate"]) for r in rows
+                                              if "eval/success_rate" in r])
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
