@@ -7,7 +7,7 @@ what the image pathway costs. Default anatomy, randomised starts, the default co
 target zeroed alike), the stopping rule off; the run folder is the trainer's (``metrics.jsonl``: the outcome and
 checkpoints of every episode, the evaluations every 10 episodes on 5 fixed starts, the critic's mean Q).
 
-    python benchmarks/no_target.py --out RUN [--episodes 30] [--seed 0]
+    python benchmarks/no_target.py --out RUN [--episodes 30] [--seed 0] [--option sac.bc_weight=0.4 ...]
 """
 
 from __future__ import annotations
@@ -16,6 +16,7 @@ import argparse
 import dataclasses
 import sys
 import time
+import tomllib
 from collections import Counter
 from pathlib import Path
 
@@ -40,6 +41,8 @@ def main() -> int:
     ap.add_argument("--out", type=Path, required=True)
     ap.add_argument("--episodes", type=int, default=30)
     ap.add_argument("--seed", type=int, default=0)
+    ap.add_argument("--option", action="append", default=[], help="a training setting, e.g. sac.bc_weight=0.4 "
+                    "(repeatable; the value read as TOML, as `hysteroguide train --option`)")
     args = ap.parse_args()
     if args.out.exists():
         print(f"error: --out {args.out} exists; choose a new folder", file=sys.stderr)
@@ -57,8 +60,18 @@ def main() -> int:
     obs[:, TARGET] = 0.0
     nxt[:, TARGET] = 0.0
     tr = dataclasses.replace(tr, observations=obs, next_observations=nxt)
-    cfg = PRESETS["fast"].replace(**{"schedule.episodes": args.episodes, "schedule.seed": args.seed,
-                                     "schedule.stop_after_perfect_evals": 0})
+    changes = {"schedule.episodes": args.episodes, "schedule.seed": args.seed, "schedule.stop_after_perfect_evals": 0}
+    for item in args.option:
+        key, sep, raw = item.partition("=")
+        if not sep:
+            print(f"error: --option {item!r} must look like section.field=value", file=sys.stderr)
+            return 2
+        changes[key.strip()] = tomllib.loads(f"v = {raw}")["v"]
+    try:
+        cfg = PRESETS["fast"].replace(**changes)
+    except ValueError as exc:
+        print(f"error: {exc}", file=sys.stderr)
+        return 2
     t = time.perf_counter()
     Trainer(cfg, args.out, NoTarget(CervicalPassageEnv()), demos=tr, tensorboard=False).run()
     rows = [r for r in read_metrics(args.out) if "rollout/outcome" in r]

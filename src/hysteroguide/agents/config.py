@@ -308,8 +308,8 @@ PRESETS: dict[str, TrainConfig] = {
 # fast-user (issue 15): the fast preset's SAC and schedule (1000 demo updates, 50/50 demo/online batches, the
 # evaluation and stopping rule) on the user observation (64 px RGB + pose + force) with the CNN encoder and DrQ's
 # random shift. The encoder reads the image averaged over 4 x 4 blocks (16 px; the shift +-1 of those pixels, the
-# +-4 of 64 px), because one CPU core cannot pay for 64 px: an update at batch 256 took ~0.42 s at 64 px and
-# ~0.03-0.05 s at 16 px on this machine (python benchmarks/sac_update.py --user), the state agent's ~0.018 s.
+# +-4 of 64 px), because one CPU core cannot pay for 64 px: an update at batch 256 took 0.36 s at 64 px and
+# 0.05 s at 16 px on this machine (python benchmarks/sac_update.py --user), the state agent's 0.012 s.
 # Two updates per env step (fast: 4; UTD 2 ranked next to it, README "Why these options"), and a
 # smaller replay buffer than fast's, since each transition holds an image (768 bytes pooled)
 PRESETS["fast-user"] = TrainConfig(
