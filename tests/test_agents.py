@@ -26,6 +26,7 @@ from hysteroguide.agents import (
     load_policy,
     read_metrics,
 )
+from hysteroguide.agents import trainer as trainer_module
 from hysteroguide.envs.cervical_passage import CervicalPassageEnv
 from hysteroguide.envs.config import EnvConfig
 
@@ -313,3 +314,21 @@ def test_a_training_episode_without_progress_ends_as_stalled(short_env, small_de
         ScheduleConfig(stall_limit_s=-1.0)
     with pytest.raises(ConfigError, match="stall_penalty"):
         ScheduleConfig(stall_penalty=float("nan"))
+
+
+def test_an_n_step_run_stores_the_writers_transitions(short_env, small_demos, tmp_path):
+    _, demos = small_demos
+    tr = demos.transitions()
+    cfg = tiny("fast", 2).replace(**{"sac.n_step": 3})
+    trainer = Trainer(cfg, tmp_path / "run", short_env, demos=tr, tensorboard=False)
+    # the demo buffer holds one n-step transition per recorded step, each within its episode
+    assert len(trainer.demos) == len(tr.rewards)
+    assert set(trainer.demos.horizon[:len(trainer.demos)].tolist()) <= {1.0, 2.0, 3.0}
+    expected = trainer_module._demo_arrays(tr, 3, cfg.sac.gamma)
+    assert np.allclose(trainer.demos.rew[:len(tr.rewards)].numpy(), expected[2], atol=1e-4)
+    trainer.run()
+    replay = trainer.replay
+    k = replay.horizon[:len(replay)]
+    assert len(replay) == trainer.env_steps and set(k.tolist()) <= {1.0, 2.0, 3.0} and float(k.max()) == 3.0
+    # an episode's last step is stored as a one-step transition
+    assert float(k[len(replay) - 1]) == 1.0 and float(k[len(replay) - 2]) == 2.0

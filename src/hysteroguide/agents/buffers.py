@@ -10,6 +10,7 @@ float and the augmentation happen per batch, in the update (:meth:`~hysteroguide
 
 from __future__ import annotations
 
+from collections import deque
 from dataclasses import dataclass
 from typing import Any
 
@@ -24,7 +25,9 @@ class Batch:
     """A batch of transitions; ``done`` is 1.0 for terminations only (a time-limit truncation bootstraps).
 
     ``demo`` marks the transitions drawn from the demonstrations (1.0) apart from the agent's own (0.0); None
-    when the sampler did not say (then none count as demonstrations)."""
+    when the sampler did not say (then none count as demonstrations). ``horizon`` is each transition's number of
+    environment steps k (an n-step transition, :class:`NStepWriter`: ``rew`` is then the discounted sum of k
+    rewards and the target bootstraps with gamma^k); None means 1 for all."""
 
     obs: torch.Tensor | PixelObs
     act: torch.Tensor
@@ -32,13 +35,14 @@ class Batch:
     next_obs: torch.Tensor | PixelObs
     done: torch.Tensor
     demo: torch.Tensor | None = None
+    horizon: torch.Tensor | None = None
 
     def __len__(self) -> int:
         return self.rew.shape[0]
 
     def as_demo(self, flag: bool = True) -> Batch:
         """The same transitions, every one marked as from the demonstrations (or, ``flag=False``, as not)."""
-        return Batch(*self.fields(), torch.full_like(self.rew, float(flag)))
+        return Batch(*self.fields(), torch.full_like(self.rew, float(flag)), self.horizon)
 
     @staticmethod
     def cat(a: Batch, b: Batch) -> Batch:
@@ -47,14 +51,18 @@ class Batch:
         demo = None
         if a.demo is not None or b.demo is not None:
             demo = torch.cat([torch.zeros_like(x.rew) if x.demo is None else x.demo for x in (a, b)])
-        return Batch(*parts, demo)
+        horizon = None
+        if a.horizon is not None or b.horizon is not None:
+            horizon = torch.cat([torch.ones_like(x.rew) if x.horizon is None else x.horizon for x in (a, b)])
+        return Batch(*parts, demo, horizon)
 
     def fields(self) -> tuple[torch.Tensor, ...]:
         return self.obs, self.act, self.rew, self.next_obs, self.done
 
 
 class TransitionBuffer:
-    """Fixed-capacity FIFO of (obs, action, reward, next_obs, terminated) in float32 tensors."""
+    """Fixed-capacity FIFO of (obs, action, reward, next_obs, terminated, horizon) in float32 tensors; the horizon
+    is 1 except for n-step transitions (:class:`NStepWriter`)."""
 
     def __init__(self, capacity: int, obs_dim: int, act_dim: int) -> None:
         self.capacity = int(capacity)
@@ -63,6 +71,7 @@ class TransitionBuffer:
         self.rew = torch.zeros(self.capacity)
         self.next_obs = torch.zeros(self.capacity, obs_dim)
         self.done = torch.zeros(self.capacity)
+        self.horizon = torch.ones(self.capacity)
         self.size = 0
         self.ptr = 0
 
@@ -71,31 +80,36 @@ class TransitionBuffer:
 
     @classmethod
     def from_arrays(cls, obs: np.ndarray, act: np.ndarray, rew: np.ndarray, next_obs: np.ndarray,
-                    terminated: np.ndarray) -> TransitionBuffer:
+                    terminated: np.ndarray, horizon: np.ndarray | None = None) -> TransitionBuffer:
         n = len(rew)
         buf = cls(max(n, 1), obs.shape[1], act.shape[1])
-        buf.add_many(obs, act, rew, next_obs, terminated)
+        buf.add_many(obs, act, rew, next_obs, terminated, horizon)
         return buf
 
-    def add(self, obs: np.ndarray, act: np.ndarray, rew: float, next_obs: np.ndarray, terminated: bool) -> None:
+    def add(self, obs: np.ndarray, act: np.ndarray, rew: float, next_obs: np.ndarray, terminated: bool,
+            horizon: int = 1) -> None:
         i = self.ptr
         self.obs[i] = torch.as_tensor(obs, dtype=torch.float32)
         self.act[i] = torch.as_tensor(act, dtype=torch.float32)
         self.rew[i] = float(rew)
         self.next_obs[i] = torch.as_tensor(next_obs, dtype=torch.float32)
         self.done[i] = float(terminated)
+        self.horizon[i] = float(horizon)
         self.ptr = (i + 1) % self.capacity
         self.size = min(self.size + 1, self.capacity)
 
-    def add_many(self, obs, act, rew, next_obs, terminated) -> None:
+    def add_many(self, obs, act, rew, next_obs, terminated, horizon=None) -> None:
         n = len(rew)
         if n == 0:
             return
+        horizon = np.ones(n) if horizon is None else horizon
         if n > self.capacity:  # only the newest fit
-            obs, act, rew, next_obs, terminated = (x[-self.capacity:] for x in (obs, act, rew, next_obs, terminated))
+            obs, act, rew, next_obs, terminated, horizon = (x[-self.capacity:] for x in
+                                                            (obs, act, rew, next_obs, terminated, horizon))
             n = self.capacity
         idx = (self.ptr + np.arange(n)) % self.capacity
-        for name, value in (("obs", obs), ("act", act), ("rew", rew), ("next_obs", next_obs), ("done", terminated)):
+        for name, value in (("obs", obs), ("act", act), ("rew", rew), ("next_obs", next_obs), ("done", terminated),
+                            ("horizon", horizon)):
             getattr(self, name)[idx] = torch.as_tensor(np.asarray(value, dtype=np.float32))
         self.ptr = int((self.ptr + n) % self.capacity)
         self.size = min(self.size + n, self.capacity)
@@ -104,13 +118,14 @@ class TransitionBuffer:
         if self.size == 0:
             raise RuntimeError("cannot sample from an empty buffer")
         idx = torch.randint(self.size, (n,), generator=generator)
-        return Batch(self.obs[idx], self.act[idx], self.rew[idx], self.next_obs[idx], self.done[idx])
+        return Batch(self.obs[idx], self.act[idx], self.rew[idx], self.next_obs[idx], self.done[idx],
+                     horizon=self.horizon[idx])
 
     def state_dict(self) -> dict[str, Any]:
         n = self.size
         return {"capacity": self.capacity, "size": n, "ptr": self.ptr, "obs": self.obs[:n].clone(),
                 "act": self.act[:n].clone(), "rew": self.rew[:n].clone(), "next_obs": self.next_obs[:n].clone(),
-                "done": self.done[:n].clone()}
+                "done": self.done[:n].clone(), "horizon": self.horizon[:n].clone()}
 
     def load_state_dict(self, state: dict[str, Any]) -> None:
         n = int(state["size"])
@@ -120,7 +135,59 @@ class TransitionBuffer:
                              f"{tuple(self.obs.shape[1:])})")
         for name in ("obs", "act", "rew", "next_obs", "done"):
             getattr(self, name)[:n] = state[name]
+        self.horizon[:n] = state["horizon"] if "horizon" in state else 1.0  # checkpoints from before n-step: 1
         self.size, self.ptr = n, int(state["ptr"])
+
+
+class NStepWriter:
+    """Turns one episode's one-step transitions into n-step ones, as they come.
+
+    ``push(s_t, a_t, r_t, s_t+1, terminated, end)`` returns the transitions now complete:
+    (s_t, a_t, R, s_t+k, terminated, k) with R = sum_{i<k} gamma^i r_t+i and k = n, or fewer at the end of the
+    episode (``end``: terminated, truncated, or the last of a recorded episode). The critic's target is then
+    R + gamma^k (1 - terminated) V(s_t+k) (:class:`Batch`'s ``horizon``). ``terminated`` is that of the last step
+    summed, so a truncation still bootstraps, from the state it reached. n = 1 returns each transition as given.
+
+    Multi-step targets as in Rainbow (Hessel et al. 2018, n = 3), DDPGfD (Vecerik et al. 2017, n = 10 on
+    demonstrations) and DrQ-v2 (Yarats et al. 2021, n = 3). As there, the intermediate actions are the behaviour's
+    and are not corrected for (no importance weights), and SAC's entropy bonus enters only at the bootstrap state.
+    """
+
+    def __init__(self, n: int, gamma: float) -> None:
+        if int(n) < 1:
+            raise ValueError(f"n-step horizon must be >= 1, got {n}")
+        self.n, self.gamma = int(n), float(gamma)
+        self._pending: deque[tuple[Any, Any, float]] = deque()  # (obs, act, reward) of steps not yet written
+
+    def push(self, obs: Any, act: Any, rew: float, next_obs: Any, terminated: bool, end: bool
+             ) -> list[tuple[Any, Any, float, Any, bool, int]]:
+        self._pending.append((obs, act, float(rew)))
+        out = []
+        if len(self._pending) == self.n:
+            out.append(self._pop(next_obs, bool(terminated)))
+        if end:
+            while self._pending:
+                out.append(self._pop(next_obs, bool(terminated)))
+        return out
+
+    def _pop(self, next_obs: Any, terminated: bool) -> tuple[Any, Any, float, Any, bool, int]:
+        k = len(self._pending)
+        ret = sum(self.gamma ** i * r for i, (_, _, r) in enumerate(self._pending))
+        obs, act, _ = self._pending.popleft()
+        return obs, act, ret, next_obs, terminated, k
+
+
+def n_step_arrays(obs: np.ndarray, act: np.ndarray, rew: np.ndarray, next_obs: np.ndarray, terminated: np.ndarray,
+                  ends: np.ndarray, n: int, gamma: float) -> tuple[np.ndarray, ...]:
+    """Recorded one-step transitions (in episode order; ``ends`` marks each episode's last) as n-step ones, one per
+    step as before: (obs, act, R, next_obs, terminated, horizon); see :class:`NStepWriter`."""
+    writer = NStepWriter(n, gamma)
+    rows = [row for t in range(len(rew))
+            for row in writer.push(t, None, rew[t], t, bool(terminated[t]), bool(ends[t]))]
+    first = np.array([r[0] for r in rows], dtype=np.int64)
+    last = np.array([r[3] for r in rows], dtype=np.int64)
+    return (obs[first], act[first], np.array([r[2] for r in rows]), next_obs[last],
+            np.array([r[4] for r in rows], dtype=bool), np.array([r[5] for r in rows], dtype=np.float32))
 
 
 class ImageTransitionBuffer:

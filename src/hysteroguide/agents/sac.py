@@ -95,7 +95,7 @@ class SAC:
         if self.encoder is not None and self.config.image_shift_px > 0:
             pad, g = self.config.image_shift_px, self.generator
             batch = Batch(augment(batch.obs, pad, g), batch.act, batch.rew, augment(batch.next_obs, pad, g),
-                          batch.done, batch.demo)
+                          batch.done, batch.demo, batch.horizon)
         losses = self.update_paper(batch) if self.config.variant == "paper" else self.update_modern(batch)
         self.n_updates += 1
         return losses
@@ -104,17 +104,18 @@ class SAC:
         """The paper's equations 3-6 (SAC, Haarnoja et al. 2018).
 
         J_V  = E_s [ 1/2 (V(s) - E_a~pi [Q(s,a) - alpha log pi(a|s)])^2 ]
-        J_Q  = E_(s,a) [ 1/2 (Q(s,a) - (r + gamma (1 - d) V_target(s')))^2 ]
+        J_Q  = E_(s,a) [ 1/2 (Q(s,a) - (r + gamma (1 - d) V_target(s')))^2 ]   (gamma^k, r summed over k steps,
+               for n-step transitions: ``SACConfig.n_step``)
         J_pi = E_s,eps [ alpha log pi(f(eps; s)|s) - Q(s, f(eps; s)) ]
         """
-        c, alpha = self.config, self.log_alpha.exp()
+        alpha = self.log_alpha.exp()
         a_new, logp = self.policy.sample(b.obs, self.generator)
         self.q.requires_grad_(False)
         q_new = self.q(b.obs, a_new).min(0).values  # a gradient path to pi only
         self.q.requires_grad_(True)
         v_loss = 0.5 * (self.v(b.obs) - (q_new - alpha.detach() * logp).detach()).pow(2).mean()
         with torch.no_grad():
-            q_hat = b.rew + c.gamma * (1.0 - b.done) * self.target(b.next_obs)
+            q_hat = b.rew + self._discount(b) * (1.0 - b.done) * self.target(b.next_obs)
         q_loss = 0.5 * (self.q(b.obs, b.act) - q_hat).pow(2).mean(1).sum()
         pi_loss = (alpha.detach() * logp - q_new).mean()
         alpha_loss = self._alpha_loss(logp)
@@ -126,7 +127,8 @@ class SAC:
         """Twin-Q (or ensemble) SAC with a learned temperature (Haarnoja et al. 2018b; RLPD, Ball et al. 2023).
 
         y    = r + gamma (1 - d) (min_{k in K} Q_target_k(s', a') - alpha log pi(a'|s')),  a' ~ pi(.|s'),
-               K a random subset of ``critic_subset`` members
+               K a random subset of ``critic_subset`` members (gamma^k and s' k steps on, r the discounted sum
+               of k rewards, for n-step transitions: ``SACConfig.n_step``)
         J_Q  = sum_k E [ 1/2 (Q_k(s,a) - y)^2 ]
         J_pi = E [ alpha log pi(a|s) - Qbar(s,a) ],  Qbar = min over members (<= 2) or their mean (ensembles)
                + bc_weight |Qbar| E_demo [ m(s,a) |mu(s) - a|^2 ]   (only with ``bc_weight`` > 0, below)
@@ -157,7 +159,7 @@ class SAC:
             q_next = self.target(z_next, a_next)
             if c.critic_subset < c.n_critics:
                 q_next = q_next[torch.randperm(c.n_critics, generator=self.generator)[:c.critic_subset]]
-            y = b.rew + c.gamma * (1.0 - b.done) * (q_next.min(0).values - alpha * logp_next)
+            y = b.rew + self._discount(b) * (1.0 - b.done) * (q_next.min(0).values - alpha * logp_next)
         q_loss = 0.5 * (self.q(z, b.act) - y).pow(2).mean(1).sum()
         z = z.detach()
         a_new, logp = self.policy.sample(z, self.generator)
@@ -188,6 +190,10 @@ class SAC:
         n_demo = demo.sum().clamp(min=1.0)
         bc = (mask * (mu - b.act).pow(2).sum(1)).sum() / n_demo
         return bc, (mask.sum() / n_demo).detach()
+
+    def _discount(self, b: Batch) -> float | torch.Tensor:
+        """gamma per transition: gamma^k for n-step transitions of k steps (:class:`~.buffers.NStepWriter`)."""
+        return self.config.gamma if b.horizon is None else self.config.gamma ** b.horizon
 
     def _alpha_loss(self, logp: torch.Tensor) -> torch.Tensor:
         if not self.config.learn_alpha:

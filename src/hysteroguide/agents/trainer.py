@@ -38,7 +38,7 @@ from .._io import read_jsonl, write_text, write_with
 from ..datasets import ImageDemos, Transitions
 from ..envs.rollout import run_episode
 from ..envs.settings import env_settings
-from .buffers import Batch, ImageTransitionBuffer, TransitionBuffer
+from .buffers import Batch, ImageTransitionBuffer, NStepWriter, TransitionBuffer, n_step_arrays
 from .config import TrainConfig, config_from_dict, config_to_dict, config_to_toml
 from .pixels import image_agent
 from .policy import critic_state, critic_weights, read_versioned, save_policy
@@ -136,10 +136,10 @@ class Trainer:
                                     f"{demos.actions.shape[1:]} do not fit the environment ({obs_dim},) / "
                                     f"({act_dim},)")
             self.agent = SAC(obs_dim, act_dim, c, seed=s.seed)
-            self.demos = (TransitionBuffer.from_arrays(demos.observations, demos.actions, demos.rewards,
-                                                       demos.next_observations, demos.terminations)
+            self.demos = (TransitionBuffer.from_arrays(*_demo_arrays(demos, c.n_step, c.gamma))
                           if demos is not None and s.uses_demos else None)
             self.replay = TransitionBuffer(s.buffer_size, obs_dim, act_dim)
+        self.n_step = NStepWriter(c.n_step, c.gamma)  # empty between episodes, so checkpoints need not hold it
         self.sampler = torch.Generator().manual_seed(s.seed + 2)
         self.schedule = BatchSchedule(s.demo_fraction, s.replay_per_expert, self.demos is not None)
         self.episode = 0
@@ -241,8 +241,9 @@ class Trainer:
                 if info["checkpoint_index"] > progress[0]:
                     progress = (info["checkpoint_index"], info["time_s"])
                 stalled = info["time_s"] - progress[1] >= s.stall_limit_s - 1e-9
-            self.replay.add(obs, action, reward - s.stall_penalty if stalled else reward, next_obs,
-                            terminated or stalled)
+            for row in self.n_step.push(obs, action, reward - s.stall_penalty if stalled else reward, next_obs,
+                                        terminated or stalled, terminated or truncated or stalled):
+                self.replay.add(*row[:5], **({"horizon": row[5]} if row[5] != 1 else {}))
             obs = next_obs
             total += float(reward)
             n += 1
@@ -405,6 +406,16 @@ class Trainer:
                 if "/" in k and isinstance(v, int | float) and not isinstance(v, bool):
                     self.writer.add_scalar(k, v, row["episode"])
             self.writer.flush()
+
+
+def _demo_arrays(demos: Transitions, n: int, gamma: float) -> tuple[np.ndarray, ...]:
+    """The demo transitions as the buffer stores them: one-step, or n-step within each recorded episode."""
+    one = (demos.observations, demos.actions, demos.rewards, demos.next_observations, demos.terminations)
+    if n == 1:
+        return one
+    ids = np.asarray(demos.episode_ids)
+    ends = np.asarray(demos.terminations) | np.asarray(demos.truncations) | np.append(ids[1:] != ids[:-1], True)
+    return n_step_arrays(*one, ends, n, gamma)
 
 
 def load_checkpoint(path: str | Path) -> dict[str, Any]:
