@@ -110,8 +110,7 @@ def test_horizons_survive_mixing_marking_and_checkpoints():
     assert torch.equal(b.horizon, torch.ones(8))
 
 
-def test_n_step_is_refused_where_it_is_not_built():
+def test_n_step_is_checked():
     with pytest.raises(ConfigError, match="n_step"):
         SACConfig(n_step=0)
-    with pytest.raises(ConfigError, match="n_step.*observation"):
-        SACConfig(n_step=3, observation="user")
+    assert SACConfig(n_step=3, observation="user").n_step == 3  # the image buffer takes them too

@@ -164,6 +164,48 @@ def test_the_image_buffer_stores_each_frame_once_in_uint8_and_drops_the_oldest()
     assert torch.equal(c.obs.image, b.obs.image) and torch.equal(c.act, b.act)
 
 
+def test_the_image_buffer_keeps_n_step_transitions_frames_apart_and_their_horizons():
+    from hysteroguide.agents.buffers import NStepWriter
+
+    buf = ImageTransitionBuffer(8, (PX, PX, 3), torch.uint8, 9, 5, frame_capacity=18)
+    writer = NStepWriter(3, 0.5)
+    for t in range(5):  # one truncated episode of 5 steps: rewards t
+        for row in writer.push(_obs(t), np.full(5, t / 10), float(t), _obs(t + 1), False, t == 4):
+            buf.add(*row[:5], horizon=row[5])
+    assert len(buf) == 5
+    b = buf.sample(64, torch.Generator().manual_seed(1))
+    s0, s1 = b.obs.image[:, 0, 0, 0].long(), b.next_obs.image[:, 0, 0, 0].long()
+    # s' is min(t + 3, 5) frames on, the horizon that distance, R the discounted sum of the rewards between
+    assert torch.equal(s1, torch.clamp(s0 + 3, max=5)) and torch.equal(b.horizon.long(), s1 - s0)
+    assert torch.equal(b.next_obs.proprio[:, 0].long(), s1)
+    want = {t: sum(0.5 ** i * (t + i) for i in range(min(3, 5 - t))) for t in range(5)}
+    assert b.rew.tolist() == [pytest.approx(want[int(t)]) for t in s0]
+    again = ImageTransitionBuffer(8, (PX, PX, 3), torch.uint8, 9, 5, frame_capacity=18)
+    state = buf.state_dict()
+    again.load_state_dict(state)
+    assert torch.equal(again.horizon, buf.horizon)
+    del state["horizon"]  # a checkpoint from before n-step targets
+    again.load_state_dict(state)
+    assert torch.equal(again.horizon, torch.ones(8))
+
+
+def test_n_step_image_demos_index_the_frames_k_steps_on():
+    from hysteroguide.agents.buffers import episode_ends, n_step_arrays
+
+    # two recorded episodes, frames 0-3 (3 steps, terminated) and 4-6 (2 steps, truncated)
+    obs_frame, next_frame = np.array([0, 1, 2, 4, 5]), np.array([1, 2, 3, 5, 6])
+    term, trunc = np.array([0, 0, 1, 0, 0], bool), np.array([0, 0, 0, 0, 1], bool)
+    ends = episode_ends(term, trunc, np.array([0, 0, 0, 1, 1]))
+    assert ends.tolist() == [False, False, True, False, True]
+    o, a, r, nxt, d, k = n_step_arrays(obs_frame, np.zeros((5, 5)), np.ones(5), next_frame, term, ends, 2, 0.5)
+    assert o.tolist() == [0, 1, 2, 4, 5] and nxt.tolist() == [2, 3, 3, 6, 6] and k.tolist() == [2, 2, 1, 2, 1]
+    assert d.tolist() == [False, True, True, False, False] and r.tolist() == [1.5, 1.5, 1.0, 1.5, 1.0]
+    frames = np.arange(7, dtype=np.uint8)[:, None, None, None] * np.ones((1, PX, PX, 3), np.uint8)
+    buf = ImageTransitionBuffer.from_frames(frames, np.zeros((7, 9), np.float32), o, nxt, a, r, d, k)
+    b = buf.sample(32, torch.Generator().manual_seed(0))
+    assert torch.equal(b.next_obs.image[:, 0, 0, 0].long() - b.obs.image[:, 0, 0, 0].long(), b.horizon.long())
+
+
 # --- demonstrations through the camera ---------------------------------------------------------------------
 @pytest.fixture(scope="module")
 def demo_images(small_demos, gl):
@@ -246,3 +288,13 @@ def test_play_runs_a_user_policy(user_env, demo_images, tmp_path):
     res = CliRunner().invoke(app, ["play", "--policy", str(out / "policy.pt"), "--episodes", "1"])
     assert res.exit_code == 0, res.output
     assert "Policy" in res.output
+
+
+def test_a_tiny_n_step_user_run_stores_n_step_transitions_online_and_from_the_demos(user_env, demo_images, tmp_path):
+    t = Trainer(tiny_user(1).replace(**{"sac.n_step": 3}), tmp_path / "n3", user_env, demos=demo_images,
+                tensorboard=False)
+    t.run()
+    h = t.replay.horizon[:len(t.replay)]
+    assert len(t.replay) == t.env_steps >= 3
+    assert h.max() == 3 and h[h < 3].tolist() == [2.0, 1.0]  # one episode: its last two windows are cut short
+    assert t.demos.horizon.max() == 3 and t.replay.frame_capacity == 2 * 2000 + 2

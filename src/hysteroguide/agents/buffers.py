@@ -177,6 +177,13 @@ class NStepWriter:
         return obs, act, ret, next_obs, terminated, k
 
 
+def episode_ends(terminations: np.ndarray, truncations: np.ndarray, episode_ids: np.ndarray) -> np.ndarray:
+    """Where each recorded episode's last transition is: a termination, a truncation, or the episode id changing
+    (or the data ending) after it."""
+    ids = np.asarray(episode_ids)
+    return np.asarray(terminations, bool) | np.asarray(truncations, bool) | np.append(ids[1:] != ids[:-1], True)
+
+
 def n_step_arrays(obs: np.ndarray, act: np.ndarray, rew: np.ndarray, next_obs: np.ndarray, terminated: np.ndarray,
                   ends: np.ndarray, n: int, gamma: float) -> tuple[np.ndarray, ...]:
     """Recorded one-step transitions (in episode order; ``ends`` marks each episode's last) as n-step ones, one per
@@ -199,7 +206,9 @@ class ImageTransitionBuffer:
     (doubling), so a large capacity costs memory only when filled. When a frame is overwritten, the oldest
     transitions that still refer to it are dropped first, so every live transition's frames are its own.
     With ``pool`` > 1, :meth:`add` stores each image averaged over pool x pool blocks
-    (:func:`~.encoders.pool_image`); ``image_shape`` is then the pooled shape.
+    (:func:`~.encoders.pool_image`); ``image_shape`` is then the pooled shape. n-step transitions (``horizon``,
+    :class:`NStepWriter`) come in with s and s' k steps apart, so consecutive ones share no frame: each writes two,
+    and a buffer that takes them needs ``frame_capacity`` of 2 x capacity to keep them all.
     """
 
     def __init__(self, capacity: int, image_shape: tuple[int, ...], image_dtype: torch.dtype, proprio_dim: int,
@@ -217,6 +226,7 @@ class ImageTransitionBuffer:
         self.act = torch.zeros(self.capacity, act_dim)
         self.rew = torch.zeros(self.capacity)
         self.done = torch.zeros(self.capacity)
+        self.horizon = torch.ones(self.capacity)
         self.size = 0
         self.ptr = 0  # next transition slot
         self._last_next: tuple[int, torch.Tensor] | None = None  # frame and proprio of the newest s'
@@ -226,9 +236,11 @@ class ImageTransitionBuffer:
 
     @classmethod
     def from_frames(cls, frames: np.ndarray, proprio: np.ndarray, obs_frame: np.ndarray, next_frame: np.ndarray,
-                    act: np.ndarray, rew: np.ndarray, terminated: np.ndarray) -> ImageTransitionBuffer:
+                    act: np.ndarray, rew: np.ndarray, terminated: np.ndarray,
+                    horizon: np.ndarray | None = None) -> ImageTransitionBuffer:
         """A buffer holding exactly these transitions (frames and the indices into them, as an image demo set
-        stores them: :class:`~hysteroguide.datasets.ImageDemos`)."""
+        stores them: :class:`~hysteroguide.datasets.ImageDemos`; ``horizon``: n-step ones, :func:`n_step_arrays`
+        of the frame indices)."""
         n, m = len(rew), len(frames)
         buf = cls(max(n, 1), frames.shape[1:], torch.from_numpy(np.asarray(frames[:0])).dtype, proprio.shape[1],
                   act.shape[1], frame_capacity=max(m, 2))
@@ -241,6 +253,8 @@ class ImageTransitionBuffer:
         buf.act[:n] = torch.as_tensor(np.asarray(act, dtype=np.float32))
         buf.rew[:n] = torch.as_tensor(np.asarray(rew, dtype=np.float32))
         buf.done[:n] = torch.as_tensor(np.asarray(terminated, dtype=np.float32))
+        if horizon is not None:
+            buf.horizon[:n] = torch.as_tensor(np.asarray(horizon, dtype=np.float32))
         buf.size, buf.ptr = n, n % buf.capacity
         return buf
 
@@ -249,7 +263,7 @@ class ImageTransitionBuffer:
         return (self.ptr - self.size) % self.capacity
 
     def add(self, obs: dict[str, np.ndarray], act: np.ndarray, rew: float, next_obs: dict[str, np.ndarray],
-            terminated: bool) -> None:
+            terminated: bool, horizon: int = 1) -> None:
         image = torch.as_tensor(np.ascontiguousarray(pool_image(obs["image"], self.pool)))
         proprio = torch.as_tensor(proprio_of(obs))
         last = self._last_next
@@ -266,6 +280,7 @@ class ImageTransitionBuffer:
         self.act[i] = torch.as_tensor(act, dtype=torch.float32)
         self.rew[i] = float(rew)
         self.done[i] = float(terminated)
+        self.horizon[i] = float(horizon)
         self.ptr = (i + 1) % self.capacity
         self.size = min(self.size + 1, self.capacity)
 
@@ -289,14 +304,15 @@ class ImageTransitionBuffer:
             raise RuntimeError("cannot sample from an empty buffer")
         idx = (self.oldest + torch.randint(self.size, (n,), generator=generator)) % self.capacity
         return Batch(PixelObs(self.frames[self.obs_frame[idx]], self.proprio[idx]), self.act[idx], self.rew[idx],
-                     PixelObs(self.frames[self.next_frame[idx]], self.next_proprio[idx]), self.done[idx])
+                     PixelObs(self.frames[self.next_frame[idx]], self.next_proprio[idx]), self.done[idx],
+                     horizon=self.horizon[idx])
 
     def observations(self) -> PixelObs:
         """Every live transition's observation, oldest first."""
         idx = (self.oldest + torch.arange(self.size)) % self.capacity
         return PixelObs(self.frames[self.obs_frame[idx]], self.proprio[idx])
 
-    _ARRAYS = ("obs_frame", "next_frame", "proprio", "next_proprio", "act", "rew", "done")
+    _ARRAYS = ("obs_frame", "next_frame", "proprio", "next_proprio", "act", "rew", "done", "horizon")
 
     def state_dict(self) -> dict[str, Any]:
         filled = min(self.frames_written, self.frame_capacity)
@@ -315,7 +331,7 @@ class ImageTransitionBuffer:
                              f"{self.image_shape})")
         self.frames = state["frames"].clone()
         for name in self._ARRAYS:
-            getattr(self, name)[:] = state[name]
+            getattr(self, name)[:] = state.get(name, 1.0)  # a checkpoint from before n-step targets: horizon 1
         self.size, self.ptr = int(state["size"]), int(state["ptr"])
         self.frame_ptr, self.frames_written = int(state["frame_ptr"]), int(state["frames_written"])
         last = state.get("last_next")

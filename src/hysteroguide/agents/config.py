@@ -79,7 +79,7 @@ class SACConfig:
     bc_weight: float = 0.0
     bc_q_filter: bool = True  # clone only where Q(s, a_expert) > Q(s, mu(s)) (Nair et al. 2018's Q-filter)
     # the critic's target looks n env steps ahead, online and demo transitions alike (1: the one-step target of the
-    # paper; Rainbow and DrQ-v2: 3; DDPGfD: 10); paper observation only
+    # paper; Rainbow and DrQ-v2: 3; DDPGfD: 10)
     n_step: int = 1
 
     def __post_init__(self) -> None:
@@ -110,9 +110,6 @@ class SACConfig:
             _check_float(self, "target_entropy", -1e3, 1e3)
         _check_float(self, "bc_weight", 0.0, 1e3)
         _check_int(self, "n_step", 1, 100)
-        if self.n_step > 1 and self.observation != "paper":
-            raise ConfigError("SACConfig.n_step > 1 needs observation='paper' (the image buffer stores each frame "
-                              "once, as the next transition's observation)")
         if self.bc_weight > 0 and self.variant != "modern":
             raise ConfigError("SACConfig.bc_weight > 0 needs variant='modern' (the behaviour-cloning term is in "
                               "the modern actor loss)")

@@ -38,7 +38,7 @@ from .._io import read_jsonl, write_text, write_with
 from ..datasets import ImageDemos, Transitions
 from ..envs.rollout import run_episode
 from ..envs.settings import env_settings
-from .buffers import Batch, ImageTransitionBuffer, NStepWriter, TransitionBuffer, n_step_arrays
+from .buffers import Batch, ImageTransitionBuffer, NStepWriter, TransitionBuffer, episode_ends, n_step_arrays
 from .config import TrainConfig, config_from_dict, config_to_dict, config_to_toml
 from .pixels import image_agent
 from .policy import critic_state, critic_weights, read_versioned, save_policy
@@ -413,9 +413,7 @@ def _demo_arrays(demos: Transitions, n: int, gamma: float) -> tuple[np.ndarray, 
     one = (demos.observations, demos.actions, demos.rewards, demos.next_observations, demos.terminations)
     if n == 1:
         return one
-    ids = np.asarray(demos.episode_ids)
-    ends = np.asarray(demos.terminations) | np.asarray(demos.truncations) | np.append(ids[1:] != ids[:-1], True)
-    return n_step_arrays(*one, ends, n, gamma)
+    return n_step_arrays(*one, episode_ends(demos.terminations, demos.truncations, demos.episode_ids), n, gamma)
 
 
 def load_checkpoint(path: str | Path) -> dict[str, Any]:
