@@ -10,7 +10,7 @@ import pytest
 import torch
 
 from hysteroguide.agents import SAC, ConfigError, SACConfig
-from hysteroguide.agents.buffers import Batch, NStepWriter, TransitionBuffer, n_step_arrays
+from hysteroguide.agents.buffers import Batch, ImageTransitionBuffer, NStepWriter, TransitionBuffer, n_step_arrays
 from hysteroguide.agents.trainer import _demo_arrays
 from hysteroguide.datasets import Transitions
 
@@ -93,7 +93,7 @@ def test_the_target_discounts_by_gamma_to_the_horizon():
         pytest.approx(float(SAC(12, 5, cfg, seed=1).update(one)["critic_loss"]), rel=1e-6)
 
 
-def test_horizons_survive_mixing_marking_and_checkpoints():
+def test_horizons_survive_mixing_and_marking():
     rng = np.random.default_rng(1)
     a = TransitionBuffer.from_arrays(rng.normal(size=(8, 3)).astype(np.float32), rng.normal(size=(8, 2)),
                                      rng.normal(size=8), rng.normal(size=(8, 3)).astype(np.float32),
@@ -101,13 +101,34 @@ def test_horizons_survive_mixing_marking_and_checkpoints():
     g = torch.Generator().manual_seed(0)
     mixed = Batch.cat(a.sample(4, g).as_demo(), Batch(*a.sample(4, g).fields()))
     assert mixed.horizon.tolist() == [3.0] * 4 + [1.0] * 4 and mixed.demo.tolist() == [1.0] * 4 + [0.0] * 4
-    state = a.state_dict()
-    b = TransitionBuffer(8, 3, 2)
-    b.load_state_dict(state)
-    assert torch.equal(b.horizon, a.horizon)
+
+
+def _image_buffer() -> ImageTransitionBuffer:
+    return ImageTransitionBuffer(8, (2, 2, 3), torch.uint8, 9, 5, frame_capacity=18)
+
+
+def _filled_image_buffer() -> ImageTransitionBuffer:
+    buf = _image_buffer()
+    for t in range(8):
+        obs = {"image": np.full((2, 2, 3), t, np.uint8), "pose": np.full(6, t, np.float32),
+               "force": np.zeros(3, np.float32)}
+        buf.add(obs, np.zeros(5), 1.0, obs, False, horizon=1 + t % 3)
+    return buf
+
+
+@pytest.mark.parametrize("make", [
+    lambda: (TransitionBuffer.from_arrays(np.ones((8, 3), np.float32), np.ones((8, 2)), np.ones(8),
+                                          np.ones((8, 3), np.float32), np.zeros(8, bool), 1.0 + np.arange(8) % 3),
+             TransitionBuffer(8, 3, 2)),
+    lambda: (_filled_image_buffer(), _image_buffer())], ids=["state", "image"])
+def test_horizons_survive_checkpoints_and_old_ones_load_as_one_step(make):
+    full, fresh = make()
+    state = full.state_dict()
+    fresh.load_state_dict(state)
+    assert torch.equal(fresh.horizon, full.horizon) and fresh.horizon.tolist() == [1.0 + t % 3 for t in range(8)]
     del state["horizon"]  # a checkpoint from before n-step targets
-    b.load_state_dict(state)
-    assert torch.equal(b.horizon, torch.ones(8))
+    fresh.load_state_dict(state)
+    assert torch.equal(fresh.horizon, torch.ones(8))
 
 
 def test_n_step_is_checked():

@@ -164,7 +164,7 @@ def test_the_image_buffer_stores_each_frame_once_in_uint8_and_drops_the_oldest()
     assert torch.equal(c.obs.image, b.obs.image) and torch.equal(c.act, b.act)
 
 
-def test_the_image_buffer_keeps_n_step_transitions_frames_apart_and_their_horizons():
+def test_the_image_buffer_keeps_n_step_transitions_frames_apart():
     from hysteroguide.agents.buffers import NStepWriter
 
     buf = ImageTransitionBuffer(8, (PX, PX, 3), torch.uint8, 9, 5, frame_capacity=18)
@@ -179,14 +179,7 @@ def test_the_image_buffer_keeps_n_step_transitions_frames_apart_and_their_horizo
     assert torch.equal(s1, torch.clamp(s0 + 3, max=5)) and torch.equal(b.horizon.long(), s1 - s0)
     assert torch.equal(b.next_obs.proprio[:, 0].long(), s1)
     want = {t: sum(0.5 ** i * (t + i) for i in range(min(3, 5 - t))) for t in range(5)}
-    assert b.rew.tolist() == [pytest.approx(want[int(t)]) for t in s0]
-    again = ImageTransitionBuffer(8, (PX, PX, 3), torch.uint8, 9, 5, frame_capacity=18)
-    state = buf.state_dict()
-    again.load_state_dict(state)
-    assert torch.equal(again.horizon, buf.horizon)
-    del state["horizon"]  # a checkpoint from before n-step targets
-    again.load_state_dict(state)
-    assert torch.equal(again.horizon, torch.ones(8))
+    assert b.rew.tolist() == [pytest.approx(want[int(t)]) for t in s0]  # checkpoints: tests/test_n_step.py
 
 
 def test_n_step_image_demos_index_the_frames_k_steps_on():
