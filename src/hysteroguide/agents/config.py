@@ -12,7 +12,7 @@ Three presets (``PRESETS``):
   policy began to stall before the cavity).
 - ``fast-user`` -- ``fast`` on the user observation (issue 15): the endoscope image, the pose and the force, no
   checkpoint; a CNN encoder trained by the critic on the image averaged to 16 px, DrQ's random shifts, two
-  updates per env step (see :class:`SACConfig` and the preset's comment).
+  updates per env step, 10-step critic targets (see :class:`SACConfig` and the preset's comment).
 
 All are TOML round-trippable (:func:`config_to_toml`, :func:`config_from_toml`); every run writes its resolved
 config beside its results.
@@ -315,10 +315,13 @@ PRESETS: dict[str, TrainConfig] = {
 # +-4 of 64 px), because one CPU core cannot pay for 64 px: an update at batch 256 took 0.36 s at 64 px and
 # 0.05 s at 16 px on this machine (python benchmarks/sac_update.py --user), the state agent's 0.012 s.
 # Two updates per env step (fast: 4; UTD 2 ranked next to it, README "Why these options"), and a
-# smaller replay buffer than fast's, since each transition holds an image (768 bytes pooled)
+# smaller replay buffer than fast's, since each transition holds an image (768 bytes pooled).
+# 10-step critic targets (DDPGfD's n): with the one-step target the agent stalled after the canal's checkpoints
+# while its critic's mean Q rose (1 success in 29 episodes, 0/5 evaluations); with n = 10 seeds 0 and 2 passed
+# 50 of 50 held-out starts after 40 episodes (~9 min) (README, "An agent on what a person sees")
 PRESETS["fast-user"] = TrainConfig(
     dataclasses.replace(PRESETS["fast"].sac, observation="user", image_px=64, encoder_features=50, image_shift_px=1,
-                        image_pool=4),
+                        image_pool=4, n_step=10),
     dataclasses.replace(PRESETS["fast"].schedule, updates_per_round=2, buffer_size=100_000), "fast-user")
 
 
