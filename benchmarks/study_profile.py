@@ -1,10 +1,11 @@
-"""Where the instructor study's time goes: one novice's attempts in every arm, profiled in this process.
+"""Where the instructor study's time goes: the study's first novices in every arm, profiled in this process.
 
-    python benchmarks/study_profile.py [--novice 0] [--json FILE] [--top 0]
+    python benchmarks/study_profile.py [--novices 1] [--json FILE] [--top 0]
 
 The default study (``hysteroguide instructor evaluate``: the default agent, the default cohort, the study's
-novices and follower) runs one job per novice and arm group; this runs those of one novice under cProfile, one
-process and one thread, and prints the wall time, the simulated time and a table of the parts (cumulative
+novices and follower) made smaller: :func:`~hysteroguide.evaluation.instructor_study.run_study` of its first
+``--novices`` novices with one worker, which runs in this process, under cProfile, one thread. It prints the wall
+time, the simulated time and a table of the parts (cumulative
 seconds, so a part holds the parts below it: the physics step holds the contact solve). cProfile adds to each
 Python call, so the shares are those of the profiled run; the wall time per simulated second of the study itself
 is in its ``results.json`` (``timings.total_s``). ``--top N`` also prints the N functions of most own time.
@@ -43,7 +44,7 @@ PARTS = [
 
 def main() -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("--novice", type=int, default=0, help="which of the study's novices (0-based)")
+    ap.add_argument("--novices", type=int, default=1, help="how many of the study's novices, from its first")
     ap.add_argument("--json", type=Path)
     ap.add_argument("--top", type=int, default=0)
     args = ap.parse_args()
@@ -51,27 +52,22 @@ def main() -> int:
 
     from hysteroguide._io import write_text
     from hysteroguide.anatomy import AnatomyParams
-    from hysteroguide.evaluation import instructor_study as study
     from hysteroguide.evaluation.defaults import default_policy
+    from hysteroguide.evaluation.instructor_study import StudyConfig, StudyError, run_study
     from hysteroguide.experts.generate import default_demos_root
 
     torch.set_num_threads(1)
-    cfg = study.StudyConfig()
-    novices = cfg.novices()
-    if not 0 <= args.novice < len(novices):
-        print(f"error: --novice {args.novice} must be 0 to {len(novices) - 1}", file=sys.stderr)
+    try:
+        cfg = StudyConfig(n_novices=args.novices, workers=1)
+    except StudyError as exc:
+        print(f"error: --novices: {exc}", file=sys.stderr)
         return 2
     params = AnatomyParams()
     policy = default_policy(params)  # trained once when missing (minutes)
-    study._init_worker(params, str(policy), str(default_demos_root(params)), float(cfg.trial_limit_s),
-                       cfg.instructor)
-    index, style, seed = novices[args.novice]
-    jobs = [(index, style, seed, cfg.seed, tuple(a for a in group if a in cfg.arms), cfg.follower)
-            for group in study.JOB_ARMS if any(a in cfg.arms for a in group)]
     prof = cProfile.Profile()
     t0 = time.perf_counter()
     prof.enable()
-    rows = [row for job in jobs for row in study._job(*job)]
+    rows = run_study(cfg, policy_path=policy, demos_root=default_demos_root(params), anatomy=params)["attempts"]
     prof.disable()
     wall = time.perf_counter() - t0
     simulated = sum(r["duration_s"] for r in rows)
@@ -79,7 +75,8 @@ def main() -> int:
     cum: dict[str, float] = {}
     for label, file, func in PARTS:
         cum[label] = sum(v[3] for (f, _, fn), v in stats.stats.items() if fn == func and Path(f).name == file)
-    print(f"novice {args.novice} ({style}), {len(rows)} attempts ({', '.join(r['arm'] for r in rows)}): "
+    styles = sorted({r["style"] for r in rows})
+    print(f"{args.novices} novice(s) ({', '.join(styles)}), {len(rows)} attempts: "
           f"wall {wall:.1f} s, simulated {simulated:.1f} s, {wall / simulated:.3f} s per simulated s (profiled)")
     print(f"{'part':<48} {'s':>8} {'% of wall':>10}")
     for label, s in cum.items():
@@ -88,7 +85,7 @@ def main() -> int:
         stats.sort_stats("tottime").print_stats(args.top)
     if args.json is not None:
         write_text(args.json, json.dumps({
-            "novice": args.novice, "style": style, "arms": [r["arm"] for r in rows], "wall_s": wall,
+            "novices": args.novices, "styles": styles, "arms": [r["arm"] for r in rows], "wall_s": wall,
             "simulated_s": simulated, "parts_s": cum, "machine": f"{platform.machine()}, {os.cpu_count()} cores",
             "python": platform.python_version(), "command": "python " + " ".join(sys.argv)}, indent=1) + "\n")
     return 0

@@ -184,6 +184,15 @@ def episode_ends(terminations: np.ndarray, truncations: np.ndarray, episode_ids:
     return np.asarray(terminations, bool) | np.asarray(truncations, bool) | np.append(ids[1:] != ids[:-1], True)
 
 
+def recorded_n_step(rows: tuple[np.ndarray, ...], demos: Any, n: int, gamma: float) -> tuple[np.ndarray, ...]:
+    """A demo set's (obs, act, rew, next_obs, terminated) as the buffers store them: as given for n = 1, else
+    n-step within each recorded episode (``demos``' terminations, truncations and episode ids), with the horizon
+    appended. ``obs`` and ``next_obs`` may be the rows themselves or frame indices (image demos)."""
+    if n == 1:
+        return rows
+    return n_step_arrays(*rows, episode_ends(demos.terminations, demos.truncations, demos.episode_ids), n, gamma)
+
+
 def n_step_arrays(obs: np.ndarray, act: np.ndarray, rew: np.ndarray, next_obs: np.ndarray, terminated: np.ndarray,
                   ends: np.ndarray, n: int, gamma: float) -> tuple[np.ndarray, ...]:
     """Recorded one-step transitions (in episode order; ``ends`` marks each episode's last) as n-step ones, one per
@@ -331,7 +340,10 @@ class ImageTransitionBuffer:
                              f"{self.image_shape})")
         self.frames = state["frames"].clone()
         for name in self._ARRAYS:
-            getattr(self, name)[:] = state.get(name, 1.0)  # a checkpoint from before n-step targets: horizon 1
+            if name == "horizon" and name not in state:  # a checkpoint from before n-step targets: horizon 1
+                self.horizon[:] = 1.0
+            else:
+                getattr(self, name)[:] = state[name]
         self.size, self.ptr = int(state["size"]), int(state["ptr"])
         self.frame_ptr, self.frames_written = int(state["frame_ptr"]), int(state["frames_written"])
         last = state.get("last_next")

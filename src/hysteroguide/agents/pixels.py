@@ -14,7 +14,7 @@ import gymnasium as gym
 import numpy as np
 import torch
 
-from .buffers import ImageTransitionBuffer, episode_ends, n_step_arrays
+from .buffers import ImageTransitionBuffer, recorded_n_step
 from .config import TrainConfig
 from .encoders import PROPRIO_KEYS, pool_image, proprio_dim
 from .sac import SAC
@@ -47,14 +47,12 @@ def image_agent(env: gym.Env, config: TrainConfig, demos: Any, error: type[Value
             raise error(f"the image demos ({demos.images.shape[1:]} {demos.images.dtype}, {demos.proprio.shape[1:]}, "
                         f"actions {demos.actions.shape[1:]}) do not fit the environment ({image.shape} "
                         f"{image.dtype}, ({n_proprio},), ({act_dim},))")
-        rows = (demos.obs_frame, demos.actions, demos.rewards, demos.next_frame, demos.terminations)
-        if c.n_step > 1:  # n steps ahead within each trial: the same frames, indexed k steps apart
-            ends = episode_ends(demos.terminations, demos.truncations, demos.episode_ids)
-            rows = n_step_arrays(*rows, ends, c.n_step, c.gamma)
-        obs_frame, act, rew, next_frame, term = rows[:5]
+        # n-step within each trial: the same frames, indexed k steps apart
+        obs_frame, act, rew, next_frame, term, *horizon = recorded_n_step(
+            (demos.obs_frame, demos.actions, demos.rewards, demos.next_frame, demos.terminations), demos,
+            c.n_step, c.gamma)
         demo_buffer = ImageTransitionBuffer.from_frames(pool_image(demos.images, c.image_pool), demos.proprio,
-                                                        obs_frame, next_frame, act, rew, term,
-                                                        rows[5] if c.n_step > 1 else None)
+                                                        obs_frame, next_frame, act, rew, term, *horizon)
     # n-step transitions share no frame with the one before (see ImageTransitionBuffer): two frames each
     frames = None if c.n_step == 1 else 2 * s.buffer_size + 2
     replay = ImageTransitionBuffer(s.buffer_size, stored, torch.from_numpy(np.zeros(0, image.dtype)).dtype,

@@ -38,7 +38,7 @@ from .._io import read_jsonl, write_text, write_with
 from ..datasets import ImageDemos, Transitions
 from ..envs.rollout import run_episode
 from ..envs.settings import env_settings
-from .buffers import Batch, ImageTransitionBuffer, NStepWriter, TransitionBuffer, episode_ends, n_step_arrays
+from .buffers import Batch, ImageTransitionBuffer, NStepWriter, TransitionBuffer, recorded_n_step
 from .config import TrainConfig, config_from_dict, config_to_dict, config_to_toml
 from .pixels import image_agent
 from .policy import critic_state, critic_weights, read_versioned, save_policy
@@ -243,7 +243,7 @@ class Trainer:
                 stalled = info["time_s"] - progress[1] >= s.stall_limit_s - 1e-9
             for row in self.n_step.push(obs, action, reward - s.stall_penalty if stalled else reward, next_obs,
                                         terminated or stalled, terminated or truncated or stalled):
-                self.replay.add(*row[:5], **({"horizon": row[5]} if row[5] != 1 else {}))
+                self.replay.add(*row)
             obs = next_obs
             total += float(reward)
             n += 1
@@ -410,10 +410,8 @@ class Trainer:
 
 def _demo_arrays(demos: Transitions, n: int, gamma: float) -> tuple[np.ndarray, ...]:
     """The demo transitions as the buffer stores them: one-step, or n-step within each recorded episode."""
-    one = (demos.observations, demos.actions, demos.rewards, demos.next_observations, demos.terminations)
-    if n == 1:
-        return one
-    return n_step_arrays(*one, episode_ends(demos.terminations, demos.truncations, demos.episode_ids), n, gamma)
+    return recorded_n_step((demos.observations, demos.actions, demos.rewards, demos.next_observations,
+                            demos.terminations), demos, n, gamma)
 
 
 def load_checkpoint(path: str | Path) -> dict[str, Any]:
