@@ -114,6 +114,35 @@ def test_scope_frame_is_the_image_frame_with_anterior_up():
     assert np.linalg.det(R) == pytest.approx(-1.0)  # (right, up, viewing direction): screen-space handedness
 
 
+def test_the_fast_paths_give_numpys_numbers_bit_for_bit():
+    """bin_of, the cached quantiles, the exceedances from one set of percentiles, the window mean and the written-out
+    cross product of the endoscope frame: the same numbers as the numpy calls they replace (issue 10's speed-up)."""
+    from hysteroguide.instructor.instructor import _mean
+    from hysteroguide.instructor.reference import exceedances_of
+
+    ref = _reference(bins=7, lo=-3.0)
+    rng = np.random.default_rng(3)
+    depths = np.concatenate([rng.uniform(-20, 30, 500), ref.edges_mm, [np.nan, -np.inf, np.inf]])
+    for d in depths:
+        expected = int(np.clip(np.digitize(d, ref.edges_mm) - 1, 0, len(ref.edges_mm) - 2))
+        assert ref.bin_of(float(d)) == expected
+    for d in rng.uniform(-5, 12, 50):
+        for q in (50.0, 90.0, 97.5):
+            x = ref._samples(ref.values["force_n"], ref.bin_of(d), 30)
+            assert ref.quantile("force_n", d, q) == float(np.percentile(x, q))
+            assert ref.quantile("force_n", d, q) == ref.quantile("force_n", d, q)  # cached: still the same
+        values = {k: float(rng.uniform(-3, 12)) for k in FEATURES}
+        pct = {k: ref.percentile_of(k, d, values[k]) for k in FEATURES}
+        assert exceedances_of(pct, 90.0) == ref.exceedances(d, values, 90.0)
+    for n in range(1, 12):
+        xs = list(rng.uniform(0, 100, n) * rng.choice([1.0, 1e-9, 1e9], n))
+        assert _mean(xs) == float(np.mean(xs))
+    for _ in range(200):
+        axis = rng.normal(size=3)
+        R = scope_frame(axis)
+        assert np.array_equal(R[0], np.cross(R[2], R[1]))
+
+
 def test_calm_expert_like_steps_score_100_and_fire_nothing(coach, default_anatomy):
     obs = _obs(default_anatomy, 5.0, force_n=0.3)
     for k in range(40):  # 2 mm/s, 0.3 N: mid-cohort on every feature

@@ -68,7 +68,9 @@ def scope_frame(axis: np.ndarray) -> np.ndarray:
     ref = np.array([0.0, 0.0, 1.0]) if abs(f[2]) < 0.95 else np.array([-1.0, 0.0, 0.0])
     u = ref - (ref @ f) * f
     u /= np.linalg.norm(u)
-    return np.stack([np.cross(f, u), u, f])
+    # f x u written out (np.cross's own arithmetic, without its ~100 µs of overhead a policy step)
+    r = np.array([f[1] * u[2] - f[2] * u[1], f[2] * u[0] - f[0] * u[2], f[0] * u[1] - f[1] * u[0]])
+    return np.stack([r, u, f])
 
 
 @dataclass(frozen=True)

@@ -47,7 +47,7 @@ from .cohort import ExpertCohort
 from .config import CUE_SETS, InstructorConfig
 from .critic import CriticOpinion, CriticStep
 from .cues import DirectionCue, DirectionFilter, ForceZone, Message, MessageBoard
-from .reference import FEATURES, WindowRate, step_features
+from .reference import FEATURES, WindowRate, exceedances_of, step_features
 
 
 def _since(since: float | None, holds: bool, t: float) -> float | None:
@@ -55,11 +55,22 @@ def _since(since: float | None, holds: bool, t: float) -> float | None:
     return (t if since is None else since) if holds else None
 
 
+def _mean(values: list[float]) -> float:
+    """np.mean of a short list, bit for bit: below 8 values numpy adds them in order from 0.0 (its pairwise sum
+    starts with blocks of 8), which this loop does without numpy's per-call overhead (6 calls a policy step)."""
+    if len(values) >= 8:
+        return float(np.mean(values))
+    total = 0.0
+    for v in values:
+        total += v
+    return total / len(values)
+
+
 def window_score(exceed: list[dict[str, float]], config: InstructorConfig) -> tuple[float, str, str | None]:
     """Score 0-100 of a window of steps' exceedances, its band, and the feature that lowered it most."""
-    score = float(np.mean([100.0 * (1.0 - max(e.values())) for e in exceed]))
+    score = _mean([100.0 * (1.0 - max(e.values())) for e in exceed])
     band = "green" if score >= config.score_green_min else ("amber" if score >= config.score_amber_min else "red")
-    mean_exceed = {k: float(np.mean([e[k] for e in exceed])) for k in FEATURES}
+    mean_exceed = {k: _mean([e[k] for e in exceed]) for k in FEATURES}
     cause = max(mean_exceed, key=mean_exceed.get) if band != "green" else None
     return score, band, cause
 
@@ -208,7 +219,7 @@ class Instructor:
         self._prev_zone = zone
         # the expert-band score
         pct = {k: ref.percentile_of(k, depth, f[k]) for k in FEATURES}
-        self._exceed.append(ref.exceedances(depth, f, c.score_tail_percentile))
+        self._exceed.append(exceedances_of(pct, c.score_tail_percentile))  # ref.exceedances, from the same pct
         score, band, cause = window_score(list(self._exceed), c)
         shows = {"all": (True, True, True), "bandwidth": (True, True, True), "force_only": (True, False, False),
                  "none": (False, False, False)}[self.cues]

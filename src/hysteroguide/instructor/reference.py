@@ -33,6 +33,7 @@ their P95; ``InstructorConfig.slow_dwell_s`` is the answer to that, ``benchmarks
 
 from __future__ import annotations
 
+import bisect
 import functools
 from collections import deque
 from collections.abc import Sequence
@@ -129,6 +130,11 @@ def idle_spells(t: np.ndarray, depth_mm: np.ndarray, speed_mm_s: np.ndarray) -> 
     return spells
 
 
+def exceedances_of(percentiles: dict[str, float], tail: float) -> dict[str, float]:
+    """Per feature (:data:`FEATURES`), how far its expert percentile lies above ``tail``, scaled to [0, 1] (§4.4)."""
+    return {k: max(0.0, percentiles[k] - tail) / (100.0 - tail) for k in FEATURES}
+
+
 @dataclass(frozen=True)
 class ExpertReference:
     """Per depth bin: the sorted expert values of each feature, and the experts' idle-spell durations."""
@@ -162,7 +168,13 @@ class ExpertReference:
         return cls(bin_mm, edges, values, [np.sort(np.asarray(v, dtype=float)) for v in idle], len(trajectories))
 
     def bin_of(self, depth_mm: float) -> int:
-        return int(np.clip(np.digitize(depth_mm, self.edges_mm) - 1, 0, len(self.edges_mm) - 2))
+        # np.digitize(depth, edges) - 1, clipped to the bins (bisect_right is digitize on increasing edges, NaN
+        # included: both put it past the last edge), without numpy's per-call overhead: ~12 calls a policy step
+        return min(max(bisect.bisect_right(self._edges, depth_mm) - 1, 0), len(self._edges) - 2)
+
+    @functools.cached_property
+    def _edges(self) -> list[float]:
+        return [float(e) for e in self.edges_mm]
 
     def _samples(self, series: list[np.ndarray], b: int, minimum: int) -> np.ndarray:
         """The bin's samples, widened symmetrically to neighbouring bins until there are ``minimum`` (sorted;
@@ -194,13 +206,20 @@ class ExpertReference:
         return 100.0 * float(np.searchsorted(x, value, side="right")) / len(x)
 
     def quantile(self, feature: str, depth_mm: float, q: float) -> float:
-        """The experts' q-th percentile of ``feature`` at this depth."""
-        x = self._samples(self.values[feature], self.bin_of(depth_mm), MIN_BIN_SAMPLES)
-        return float(np.percentile(x, q)) if len(x) else float("nan")
+        """The experts' q-th percentile of ``feature`` at this depth (computed once per feature, bin and q)."""
+        key = (feature, self.bin_of(depth_mm), float(q))
+        if key not in self._quantiles:
+            x = self._samples(self.values[feature], key[1], MIN_BIN_SAMPLES)
+            self._quantiles[key] = float(np.percentile(x, q)) if len(x) else float("nan")
+        return self._quantiles[key]
+
+    @functools.cached_property
+    def _quantiles(self) -> dict[tuple[str, int, float], float]:
+        return {}
 
     def exceedances(self, depth_mm: float, values: dict[str, float], tail: float) -> dict[str, float]:
         """Per feature, how far its expert percentile here lies above ``tail``, scaled to [0, 1] (§4.4)."""
-        return {k: max(0.0, self.percentile_of(k, depth_mm, values[k]) - tail) / (100.0 - tail) for k in FEATURES}
+        return exceedances_of({k: self.percentile_of(k, depth_mm, values[k]) for k in FEATURES}, tail)
 
     def idle_quantile(self, depth_mm: float, q: float) -> float:
         """The experts' q-th percentile of idle-spell duration starting at this depth (s)."""
