@@ -94,3 +94,22 @@ def test_demos_bad_input_exits_2(tmp_path):
     assert not (tmp_path / "x").exists()
     r = CliRunner().invoke(app, ["demos", "stats", str(tmp_path / "none")])
     assert r.exit_code == 2 and "none" in r.output
+
+
+def test_the_hands_kept_aim_gives_the_same_actions_as_aiming_afresh(env, episode):
+    """ExpertPolicy keeps its last centreline point and shaft axis while the plan's arc length stands still (a
+    dwell, a pause): the actions equal those of a hand that recomputes them every step, bit for bit."""
+    from hysteroguide.experts.motion import ExpertPolicy
+
+    kept, fresh = (ExpertPolicy(env.anatomy, expert_by_name(EXPERTS[0].name), env.config) for _ in range(2))
+    kept.reset(np.random.default_rng(5))
+    fresh.reset(np.random.default_rng(5))
+    obs = np.array(episode.observations, dtype=np.float64)
+    obs[:, 9:12] *= 3.0  # felt force above comfort now and then: back-offs change the aim
+    reused = 0
+    for o in obs:
+        fresh._aimed = None
+        before = kept._aimed
+        assert np.array_equal(kept(o), fresh(o))
+        reused += kept._aimed is before
+    assert reused > 10  # the kept aim was used

@@ -118,6 +118,7 @@ class ExpertPolicy:
         self.backoffs = 0
         self.speed_factor = 1.0
         self.aim = st.aim_skill
+        self._aimed: tuple[tuple[float, float], np.ndarray, np.ndarray] | None = None  # _aim_at's last answer
 
     # --- the hand ---------------------------------------------------------------------------------------
     def _in_difficult_part(self) -> bool:
@@ -142,6 +143,25 @@ class ExpertPolicy:
         speed = self.speed * self.speed_factor * (st.isthmus_speed_factor if in_isthmus else 1.0)
         duration = max(length / speed, 0.25)
         self.segment = (self.s_plan, self.s_plan + length, t, duration)
+
+    def _aim_at(self, s_des: float) -> tuple[np.ndarray, np.ndarray]:
+        """The centreline point at ``s_des`` and the axis the hand lays the shaft along there; the last answer is
+        kept, since a hand that waits (a dwell, a hesitation, a pause) asks for the same point step after step
+        (the same inputs, the same numbers: the fit's SVD is most of a step's cost)."""
+        key = (s_des, self.aim)
+        if self._aimed is not None and self._aimed[0] == key:
+            return self._aimed[1], self._aimed[2]
+        geo = self.anatomy.geometry
+        target = geo.point(np.array([s_des]))[0]
+        if s_des < 2e-3:  # entering: along the canal at the os
+            axis = geo.tangent(np.zeros(1))[0]
+        else:
+            chord = target - self.anatomy.external_os
+            chord /= np.linalg.norm(chord)
+            axis = (1 - self.aim) * chord + self.aim * canal_fit_axis(self.anatomy, s_des)
+            axis /= np.linalg.norm(axis)
+        self._aimed = (key, target, axis)
+        return target, axis
 
     def __call__(self, obs: np.ndarray) -> np.ndarray:
         assert self.rng is not None, "call reset(rng) before the trial"
@@ -184,15 +204,7 @@ class ExpertPolicy:
             if t >= self.wait_until and self.s_plan < self._s_end - 1e-6:
                 self._next_segment(t)
 
-        geo = self.anatomy.geometry
-        target = geo.point(np.array([s_des]))[0]
-        if s_des < 2e-3:  # entering: along the canal at the os
-            axis = geo.tangent(np.zeros(1))[0]
-        else:
-            chord = target - self.anatomy.external_os
-            chord /= np.linalg.norm(chord)
-            axis = (1 - self.aim) * chord + self.aim * canal_fit_axis(self.anatomy, s_des)
-            axis /= np.linalg.norm(axis)
+        target, axis = self._aim_at(s_des)
         target = target + self.tremor[k] + self.drift[k]
         pitch, yaw = angles_from_axis(axis)
         d = np.concatenate([target - self.cmd[:3], [pitch - self.cmd[3],
