@@ -1,6 +1,8 @@
 """Where the instructor study's time goes: the study's first novices in every arm, profiled in this process.
 
     python benchmarks/study_profile.py [--novices 1] [--json FILE] [--top 0]
+    python benchmarks/study_profile.py --unprofiled [--novices 1]   # wall and CPU time only, and a digest
+
 
 The default study (``hysteroguide instructor evaluate``: the default agent, the default cohort, the study's
 novices and follower) made smaller: :func:`~hysteroguide.evaluation.instructor_study.run_study` of its first
@@ -9,6 +11,11 @@ time, the simulated time and a table of the parts (cumulative
 seconds, so a part holds the parts below it: the physics step holds the contact solve). cProfile adds to each
 Python call, so the shares are those of the profiled run; the wall time per simulated second of the study itself
 is in its ``results.json`` (``timings.total_s``). ``--top N`` also prints the N functions of most own time.
+
+``--unprofiled`` runs the same attempts without cProfile and prints the wall and CPU seconds per simulated second
+and a digest of the attempts' results: a before/after of a speed-up, with another tree's sources first on the
+path (``PYTHONPATH=/old/checkout/src python benchmarks/study_profile.py --unprofiled``, alternated with this
+tree's on the same machine), where the same digest says the same study came out.
 """
 
 from __future__ import annotations
@@ -47,6 +54,7 @@ def main() -> int:
     ap.add_argument("--novices", type=int, default=1, help="how many of the study's novices, from its first")
     ap.add_argument("--json", type=Path)
     ap.add_argument("--top", type=int, default=0)
+    ap.add_argument("--unprofiled", action="store_true", help="wall and CPU time without cProfile, and a digest")
     args = ap.parse_args()
     import torch
 
@@ -64,6 +72,8 @@ def main() -> int:
         return 2
     params = AnatomyParams()
     policy = default_policy(params)  # trained once when missing (minutes)
+    if args.unprofiled:
+        return _unprofiled(cfg, policy, params, run_study, default_demos_root)
     prof = cProfile.Profile()
     t0 = time.perf_counter()
     prof.enable()
@@ -88,6 +98,22 @@ def main() -> int:
             "novices": args.novices, "styles": styles, "arms": [r["arm"] for r in rows], "wall_s": wall,
             "simulated_s": simulated, "parts_s": cum, "machine": f"{platform.machine()}, {os.cpu_count()} cores",
             "python": platform.python_version(), "command": "python " + " ".join(sys.argv)}, indent=1) + "\n")
+    return 0
+
+
+def _unprofiled(cfg, policy, params, run_study, default_demos_root) -> int:
+    import hashlib
+
+    import hysteroguide
+
+    t0, c0 = time.perf_counter(), time.process_time()
+    rows = run_study(cfg, policy_path=policy, demos_root=default_demos_root(params), anatomy=params)["attempts"]
+    wall, cpu = time.perf_counter() - t0, time.process_time() - c0
+    simulated = sum(r["duration_s"] for r in rows)
+    digest = hashlib.sha256(json.dumps(rows, sort_keys=True, default=str).encode()).hexdigest()[:16]
+    print(f"{Path(hysteroguide.__file__).parent}: {len(rows)} attempts, simulated {simulated:.2f} s, "
+          f"wall {wall:.1f} s ({wall / simulated:.4f} s per simulated s), CPU {cpu:.1f} s "
+          f"({cpu / simulated:.4f}), results digest {digest}")
     return 0
 
 
