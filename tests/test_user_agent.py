@@ -291,3 +291,39 @@ def test_a_tiny_n_step_user_run_stores_n_step_transitions_online_and_from_the_de
     assert len(t.replay) == t.env_steps >= 3
     assert h.max() == 3 and h[h < 3].tolist() == [2.0, 1.0]  # one episode: its last two windows are cut short
     assert t.demos.horizon.max() == 3 and t.replay.frame_capacity == 2 * 2000 + 2
+
+
+def test_a_bank_cohort_through_the_camera_is_each_anatomys_replay_joined(small_demos, user_env, gl, tmp_path):
+    """`train --preset fast-user --demos <bank cohort>`: every anatomy's dataset replayed through the camera on its
+    own anatomy, joined with the frame indices and episode ids moved past the parts before; n-step windows stop at
+    each episode's end."""
+    import json
+    import shutil
+
+    from hysteroguide.datasets import DatasetError, load_demos
+    from hysteroguide.experts.bank_cohort import bank_cohort_images
+
+    root, _ = small_demos
+    cohort = tmp_path / "cohort"
+    for i in (0, 2):  # anatomy indices as a split names them, not necessarily 0..n-1
+        shutil.copytree(root, cohort / f"anatomy_{i:03d}")
+    (cohort / "bank_cohort.json").write_text(json.dumps({"per_anatomy": [{"index": 0}, {"index": 2}]}))
+    seen = []
+    both = bank_cohort_images(cohort, image_px=PX, progress=lambda i, n: seen.append((i, n)))
+    one = render_demo_images(load_demos(cohort / "anatomy_002"), image_px=PX)
+    n, m = len(one), len(one.images)
+    assert seen == [(1, 2), (2, 2)] and len(both) == 2 * n and len(both.images) == 2 * m
+    assert both.metadata["anatomies"] == [0, 2] and both.metadata["episodes"] == 4
+    for part in (slice(0, m), slice(m, 2 * m)):
+        np.testing.assert_array_equal(both.images[part], one.images)
+    np.testing.assert_array_equal(both.obs_frame, np.concatenate([one.obs_frame, one.obs_frame + m]))
+    np.testing.assert_array_equal(both.next_frame, np.concatenate([one.next_frame, one.next_frame + m]))
+    np.testing.assert_array_equal(both.actions, np.concatenate([one.actions, one.actions]))
+    first, second = set(both.episode_ids[:n]), set(both.episode_ids[n:])
+    assert len(first) == len(second) == 2 and not first & second
+    t = Trainer(tiny_user(1).replace(**{"sac.n_step": 3}), tmp_path / "n3", user_env, demos=both, tensorboard=False)
+    h = t.demos.horizon[:len(t.demos)]
+    assert (h < 3).sum() == 2 * 4 and sorted(h[h < 3].tolist()) == [1.0] * 4 + [2.0] * 4  # 4 episode ends
+    (cohort / "bank_cohort.json").write_text(json.dumps({"per_anatomy": []}))
+    with pytest.raises(DatasetError, match="no anatomy"):
+        bank_cohort_images(cohort)

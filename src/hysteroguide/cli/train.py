@@ -180,10 +180,14 @@ def _demos_for(demos: Path | None, params: AnatomyParams, image_px: int | None =
         from ..experts.bank_cohort import bank_cohort_transitions, is_bank_cohort
 
         if is_bank_cohort(demos):  # a 'demos generate --split' folder: every anatomy's trials as one set
-            if image_px is not None:
-                fail(f"--demos {demos}: a bank cohort has no camera replay yet; the user observation learns from "
-                     f"one dataset ('demos generate --out')")
-            return bank_cohort_transitions(demos), demos
+            if image_px is None:
+                return bank_cohort_transitions(demos), demos
+            from ..experts.bank_cohort import bank_cohort_images
+
+            with progress_bar() as bar:  # each anatomy's trials replayed through the camera on it (cached)
+                task = bar.add_task("demos through the camera (anatomies)", total=None)
+                return bank_cohort_images(demos, image_px=image_px, progress=lambda i, n: bar.update(
+                    task, completed=i, total=n)), demos
         loaded = load_demos(demos)
         if image_px is None:
             return loaded.transitions(), demos

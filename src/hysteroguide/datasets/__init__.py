@@ -11,7 +11,7 @@ Needs h5py (``pip install "minari[hdf5]"``).
 
 from __future__ import annotations
 
-from .images import ImageDemos, cached_demo_images, render_demo_images
+from .images import ImageDemos, cached_demo_images, concat_image_demos, render_demo_images
 from .recorder import DEFAULT_INFO_KEYS, EpisodeRecorder, RecordedEpisode
 from .store import (
     AUTHOR,
@@ -39,6 +39,7 @@ __all__ = [
     "RecordedEpisode",
     "Transitions",
     "cached_demo_images",
+    "concat_image_demos",
     "create_dataset",
     "dataset_dir",
     "load_demos",

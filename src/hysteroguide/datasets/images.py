@@ -76,6 +76,25 @@ _ARRAYS = ("images", "proprio", "obs_frame", "next_frame", "actions", "rewards",
            "episode_ids")
 
 
+def concat_image_demos(parts: Sequence[ImageDemos], metadata: dict[str, Any] | None = None) -> ImageDemos:
+    """Several image demo sets as one (e.g. every anatomy's of a bank cohort): frames and transitions in order,
+    each part's frame indices moved past the frames before it and its episode ids past the ids before it (so no
+    two parts' episodes share an id: n-step windows and episode ends stay within their episode)."""
+    if not parts:
+        raise DatasetError("no image demonstrations to join")
+    frames = np.cumsum([0] + [len(p.images) for p in parts[:-1]])
+    ids = np.cumsum([0] + [int(p.episode_ids.max()) + 1 if len(p) else 0 for p in parts[:-1]])
+    cat = np.concatenate
+    return ImageDemos(
+        images=cat([p.images for p in parts]), proprio=cat([p.proprio for p in parts]),
+        obs_frame=cat([p.obs_frame + f for p, f in zip(parts, frames, strict=True)]),
+        next_frame=cat([p.next_frame + f for p, f in zip(parts, frames, strict=True)]),
+        actions=cat([p.actions for p in parts]), rewards=cat([p.rewards for p in parts]),
+        terminations=cat([p.terminations for p in parts]), truncations=cat([p.truncations for p in parts]),
+        episode_ids=cat([p.episode_ids + i for p, i in zip(parts, ids, strict=True)]),
+        metadata=metadata if metadata is not None else {"parts": [p.metadata for p in parts]})
+
+
 def user_env_for(demos: Demos, image_px: int = 64, camera_image: str = "rgb"):
     """The dataset's env (anatomy, config, reward weights, backend) in the user observation mode, with the
     camera's observation image of ``image_px`` pixels (the camera changes no physics)."""

@@ -116,6 +116,40 @@ def read_report(root: str | Path) -> dict[str, Any]:
     return report
 
 
+def _anatomy_indices(root: Path) -> list[int]:
+    """The anatomies of a bank cohort, in the report's order (a one-line :class:`DatasetError` otherwise)."""
+    report = read_report(root)
+    try:
+        indices = [int(row["index"]) for row in report["per_anatomy"]]
+    except (KeyError, TypeError, ValueError) as exc:
+        raise DatasetError(f"{root / REPORT_FILE}: not a bank cohort report ({exc})") from None
+    if not indices:
+        raise DatasetError(f"{root / REPORT_FILE}: the cohort holds no anatomy")
+    return indices
+
+
+def bank_cohort_images(root: str | Path, *, image_px: int = 64, camera_image: str = "rgb",
+                       progress: Callable[[int, int], None] | None = None):
+    """Every anatomy's dataset of a bank cohort replayed through the endoscope camera on its own anatomy
+    (:func:`~hysteroguide.datasets.cached_demo_images`: made once per dataset into the cache), joined in anatomy
+    order as one :class:`~hysteroguide.datasets.ImageDemos` with the episode ids kept apart: what the user
+    observation (``--preset fast-user``) learns from with ``train --anatomies ... --demos`` = such a folder.
+    ``progress(done, total)`` counts anatomies."""
+    from ..datasets import cached_demo_images, concat_image_demos
+
+    root = Path(root)
+    indices = _anatomy_indices(root)
+    parts = []
+    for k, i in enumerate(indices):
+        parts.append(cached_demo_images(load_demos(root / f"anatomy_{i:03d}"), image_px=image_px,
+                                        camera_image=camera_image))
+        if progress is not None:
+            progress(k + 1, len(indices))
+    return concat_image_demos(parts, {"source": str(root), "anatomies": indices, "image_px": image_px,
+                                      "camera_image": camera_image,
+                                      "episodes": sum(len(p.metadata.get("episodes", [])) for p in parts)})
+
+
 def bank_cohort_transitions(root: str | Path, extend: Callable[[np.ndarray, Demos], np.ndarray] | None = None
                             ) -> Transitions:
     """The transitions of every anatomy's dataset of a bank cohort, in anatomy order, as one set (episode ids made
@@ -125,15 +159,8 @@ def bank_cohort_transitions(root: str | Path, extend: Callable[[np.ndarray, Demo
     import numpy as np
 
     root = Path(root)
-    report = read_report(root)
-    try:
-        indices = [int(row["index"]) for row in report["per_anatomy"]]
-    except (KeyError, TypeError, ValueError) as exc:
-        raise DatasetError(f"{root / REPORT_FILE}: not a bank cohort report ({exc})") from None
-    if not indices:
-        raise DatasetError(f"{root / REPORT_FILE}: the cohort holds no anatomy")
     parts = []
-    for i in indices:
+    for i in _anatomy_indices(root):
         demos = load_demos(root / f"anatomy_{i:03d}")
         t = demos.transitions()
         if extend is not None:
