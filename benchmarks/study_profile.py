@@ -3,7 +3,6 @@
     python benchmarks/study_profile.py [--novices 1] [--json FILE] [--top 0]
     python benchmarks/study_profile.py --unprofiled [--novices 1]   # wall and CPU time only, and a digest
 
-
 The default study (``hysteroguide instructor evaluate``: the default agent, the default cohort, the study's
 novices and follower) made smaller: :func:`~hysteroguide.evaluation.instructor_study.run_study` of its first
 ``--novices`` novices with one worker, which runs in this process, under cProfile, one thread. It prints the wall
@@ -72,12 +71,16 @@ def main() -> int:
         return 2
     params = AnatomyParams()
     policy = default_policy(params)  # trained once when missing (minutes)
+
+    def attempts() -> list[dict]:
+        return run_study(cfg, policy_path=policy, demos_root=default_demos_root(params), anatomy=params)["attempts"]
+
     if args.unprofiled:
-        return _unprofiled(cfg, policy, params, run_study, default_demos_root)
+        return _unprofiled(attempts)
     prof = cProfile.Profile()
     t0 = time.perf_counter()
     prof.enable()
-    rows = run_study(cfg, policy_path=policy, demos_root=default_demos_root(params), anatomy=params)["attempts"]
+    rows = attempts()
     prof.disable()
     wall = time.perf_counter() - t0
     simulated = sum(r["duration_s"] for r in rows)
@@ -101,13 +104,14 @@ def main() -> int:
     return 0
 
 
-def _unprofiled(cfg, policy, params, run_study, default_demos_root) -> int:
+def _unprofiled(attempts) -> int:
+    """Wall and CPU time of the attempts without cProfile, and a digest of their results."""
     import hashlib
 
     import hysteroguide
 
     t0, c0 = time.perf_counter(), time.process_time()
-    rows = run_study(cfg, policy_path=policy, demos_root=default_demos_root(params), anatomy=params)["attempts"]
+    rows = attempts()
     wall, cpu = time.perf_counter() - t0, time.process_time() - c0
     simulated = sum(r["duration_s"] for r in rows)
     digest = hashlib.sha256(json.dumps(rows, sort_keys=True, default=str).encode()).hexdigest()[:16]

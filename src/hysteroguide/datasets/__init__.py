@@ -23,6 +23,7 @@ from .store import (
     Transitions,
     create_dataset,
     dataset_dir,
+    disjoint_episode_ids,
     load_demos,
 )
 
@@ -42,6 +43,7 @@ __all__ = [
     "concat_image_demos",
     "create_dataset",
     "dataset_dir",
+    "disjoint_episode_ids",
     "load_demos",
     "render_demo_images",
 ]

@@ -29,7 +29,7 @@ import numpy as np
 
 from .. import __version__
 from .._io import cache_dir, json_default, savez
-from .store import DatasetError, Demos
+from .store import DatasetError, Demos, disjoint_episode_ids
 
 PROPRIO_KEYS = ("pose", "force")  # the user observation's numbers beside the image, in the order stored
 IMAGE_CACHE_FORMAT = 1
@@ -83,7 +83,6 @@ def concat_image_demos(parts: Sequence[ImageDemos], metadata: dict[str, Any] | N
     if not parts:
         raise DatasetError("no image demonstrations to join")
     frames = np.cumsum([0] + [len(p.images) for p in parts[:-1]])
-    ids = np.cumsum([0] + [int(p.episode_ids.max()) + 1 if len(p) else 0 for p in parts[:-1]])
     cat = np.concatenate
     return ImageDemos(
         images=cat([p.images for p in parts]), proprio=cat([p.proprio for p in parts]),
@@ -91,7 +90,7 @@ def concat_image_demos(parts: Sequence[ImageDemos], metadata: dict[str, Any] | N
         next_frame=cat([p.next_frame + f for p, f in zip(parts, frames, strict=True)]),
         actions=cat([p.actions for p in parts]), rewards=cat([p.rewards for p in parts]),
         terminations=cat([p.terminations for p in parts]), truncations=cat([p.truncations for p in parts]),
-        episode_ids=cat([p.episode_ids + i for p, i in zip(parts, ids, strict=True)]),
+        episode_ids=cat(disjoint_episode_ids([p.episode_ids for p in parts])),
         metadata=metadata if metadata is not None else {"parts": [p.metadata for p in parts]})
 
 

@@ -126,6 +126,13 @@ class Transitions:
         return len(self.rewards)
 
 
+def disjoint_episode_ids(parts: Sequence[np.ndarray]) -> list[np.ndarray]:
+    """Each part's episode ids moved past every id of the parts before it, so that sets joined in order share no
+    episode (n-step windows and episode ends stay within their own episode)."""
+    offsets = np.cumsum([0] + [int(ids.max()) + 1 if len(ids) else 0 for ids in parts[:-1]])
+    return [np.asarray(ids) + off for ids, off in zip(parts, offsets, strict=True)]
+
+
 class Demos(Sequence[DemoEpisode]):
     """A loaded dataset: its episodes, dataset metadata, transitions and trajectories."""
 

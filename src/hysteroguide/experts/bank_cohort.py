@@ -21,7 +21,16 @@ from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
 from ..anatomy import AnatomyParams
-from ..datasets import DEFAULT_DATASET_ID, DatasetError, DemoDataset, Demos, RecordedEpisode, Transitions, load_demos
+from ..datasets import (
+    DEFAULT_DATASET_ID,
+    DatasetError,
+    DemoDataset,
+    Demos,
+    RecordedEpisode,
+    Transitions,
+    disjoint_episode_ids,
+    load_demos,
+)
 from ..envs.cervical_passage import CervicalPassageEnv
 from .cohort import EXPERTS
 from .generate import cohort_report
@@ -167,7 +176,6 @@ def bank_cohort_transitions(root: str | Path, extend: Callable[[np.ndarray, Demo
             t = dataclasses.replace(t, observations=extend(t.observations, demos),
                                     next_observations=extend(t.next_observations, demos))
         parts.append(t)
-    offsets = np.cumsum([0] + [int(p.episode_ids.max()) + 1 if len(p) else 0 for p in parts[:-1]])
     return Transitions(*(np.concatenate([getattr(p, f) for p in parts]) for f in (
         "observations", "actions", "rewards", "next_observations", "terminations", "truncations")),
-        episode_ids=np.concatenate([p.episode_ids + off for p, off in zip(parts, offsets, strict=True)]))
+        episode_ids=np.concatenate(disjoint_episode_ids([p.episode_ids for p in parts])))
