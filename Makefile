@@ -11,10 +11,11 @@ $(BIN)/python:
 	$(PYTHON) -m venv $(VENV) || python3 -m venv $(VENV)
 	$(BIN)/python -m pip install --quiet --upgrade pip
 
-# torch is pinned first so pip never resolves a (multi-GB) CUDA build of a newer release.
-$(STAMP): $(BIN)/python pyproject.toml
+# torch is pinned first so pip never resolves a (multi-GB) CUDA build of a newer release; everything else at the
+# versions of constraints.txt, so that a fresh set-up computes the same numbers as the one the README measured.
+$(STAMP): $(BIN)/python pyproject.toml constraints.txt
 	$(BIN)/pip install --quiet torch==2.13.0
-	$(BIN)/pip install --quiet -e '.[dev]'
+	$(BIN)/pip install --quiet -c constraints.txt -e '.[dev]'
 	touch $(STAMP)
 
 setup: $(STAMP)

@@ -400,6 +400,11 @@ def test_instructor_evaluate_smoke_run_writes_results_and_report(small_params, s
     page = (out / "report.html").read_text()
     assert "<img" in page and "sham" in page and "Paired change against the sham" in page
     assert json.loads((tmp_path / "r.json").read_text())["seeds"] == data["seeds"]
+    assert data["environment"]["packages"]["numpy"] == np.__version__  # what the attempts were measured with
+    # a study started on another stack resumes, with a warning naming what changed
+    started = json.loads((out / "study.json").read_text())
+    started["environment"]["packages"]["numpy"] = "1.0.0"
+    (out / "study.json").write_text(json.dumps(started))
     # an interrupted study goes on with --resume: the first job's two attempts kept, a torn line skipped, the
     # rest run again, and the attempts are those of the uninterrupted run
     lines = (out / "attempts.jsonl").read_text().splitlines()
@@ -409,6 +414,7 @@ def test_instructor_evaluate_smoke_run_writes_results_and_report(small_params, s
               str(policy), "--experts", str(root), "--trial-limit-s", "0.7", "--resume"]
     res = CliRunner().invoke(app, common)
     assert res.exit_code == 0, res.output
+    assert f"numpy: 1.0.0 → {np.__version__}" in " ".join(res.output.split())
     again = json.loads((out / "results.json").read_text())
     assert again["timings"]["resumed_attempts"] == 2
     assert again["timings"]["earlier_runs"] == []  # the results.json of the first run was deleted above

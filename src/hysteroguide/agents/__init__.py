@@ -18,7 +18,7 @@ from .config import (
     config_to_toml,
     preset,
 )
-from .policy import PolicyCritic, PolicyError, TrainedPolicy, load_critic, load_policy, save_policy
+from .policy import PolicyCritic, PolicyError, TrainedPolicy, load_critic, load_policy, save_ensemble, save_policy
 from .sac import SAC
 from .trainer import BatchSchedule, Trainer, TrainingError, TrainResult, episode_seed, load_checkpoint, read_metrics
 
@@ -27,5 +27,5 @@ __all__ = [
     "SACConfig",
     "ScheduleConfig", "TrainConfig", "TrainResult", "TrainedPolicy", "Trainer", "TrainingError", "TransitionBuffer",
     "config_from_toml", "config_to_toml", "episode_seed", "load_checkpoint", "load_critic", "load_policy",
-    "preset", "read_metrics", "save_policy",
+    "preset", "read_metrics", "save_ensemble", "save_policy",
 ]

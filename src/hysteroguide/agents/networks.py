@@ -50,6 +50,7 @@ class QEnsemble(nn.Module):
                  layer_norm: bool = False) -> None:
         super().__init__()
         self.members = members
+        self.hidden_sizes, self.layer_norm = tuple(hidden), layer_norm
         dims = (obs_dim + act_dim, *hidden)
         self.hidden = nn.ModuleList(EnsembleLinear(members, a, b) for a, b in zip(dims[:-1], dims[1:], strict=True))
         self.norms = (nn.ModuleList(nn.LayerNorm(h, elementwise_affine=False) for h in hidden)
@@ -86,7 +87,7 @@ class TanhGaussianPolicy(nn.Module):
         super().__init__()
         self.trunk = mlp(obs_dim, hidden[:-1], hidden[-1]) if len(hidden) > 1 else nn.Linear(obs_dim, hidden[0])
         self.head = nn.Linear(hidden[-1], 2 * act_dim)
-        self.act_dim = act_dim
+        self.act_dim, self.hidden = act_dim, tuple(hidden)
         self.log_std_min, self.log_std_max = log_std_min, log_std_max
 
     def _dist(self, obs: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor]:
@@ -106,3 +107,52 @@ class TanhGaussianPolicy(nn.Module):
 
     def deterministic(self, obs: torch.Tensor) -> torch.Tensor:
         return torch.tanh(self._dist(obs)[0])
+
+
+ENSEMBLE_RULES = ("mean", "vote")
+
+
+class ActorEnsemble(nn.Module):
+    """Several trained actors acting as one. Seeds of one configuration learn different passages of the same
+    canal; where one of them stalls the others usually do not (measured in the README's anatomy bank section).
+    Two rules:
+
+    - ``"mean"``: the mean of the members' deterministic actions (each the tanh of its Gaussian mean), inside the
+      action box;
+    - ``"vote"``: each member proposes its deterministic action and the one the members' critics value most is
+      taken: the mean over members i of min_k Q_i,k(s, a_j) (each critic's own pessimistic estimate, as in its
+      training), argmax over the proposals j. A chosen action is always one a member would take, never a
+      compromise between two passages that neither would (averaging two ways round a fold can run into it).
+      Needs ``critics`` (one :class:`QEnsemble` per actor, trained with it on the same reward).
+
+    Only the deterministic action is defined: an ensemble is for acting, not for training."""
+
+    def __init__(self, members: list[TanhGaussianPolicy], rule: str = "mean",
+                 critics: list[QEnsemble] | None = None) -> None:
+        super().__init__()
+        if not members:
+            raise ValueError("an ensemble needs at least one member")
+        if rule not in ENSEMBLE_RULES:
+            raise ValueError(f"ensemble rule {rule!r}: choose one of {', '.join(ENSEMBLE_RULES)}")
+        if rule == "vote" and (critics is None or len(critics) != len(members)):
+            raise ValueError(f"the vote needs one critic per member ({len(members)}), got "
+                             f"{0 if critics is None else len(critics)}")
+        self.members = nn.ModuleList(members)
+        self.critics = nn.ModuleList(critics) if critics is not None else None
+        self.rule = rule
+        self.act_dim = members[0].act_dim
+
+    def proposals(self, obs: torch.Tensor) -> torch.Tensor:
+        """Every member's deterministic action, shape (members, batch, act_dim)."""
+        return torch.stack([m.deterministic(obs) for m in self.members])
+
+    def deterministic(self, obs: torch.Tensor) -> torch.Tensor:
+        acts = self.proposals(obs)
+        if self.rule == "mean":
+            return acts.mean(0)
+        k, b = acts.shape[:2]
+        o = obs.unsqueeze(0).expand(k, *obs.shape).reshape(k * b, -1)
+        a = acts.reshape(k * b, -1)
+        score = torch.stack([q(o, a).min(0).values for q in self.critics]).mean(0).reshape(k, b)
+        best = score.argmax(0)  # (batch,): the first of equal scores
+        return acts[best, torch.arange(b)]

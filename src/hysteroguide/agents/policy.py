@@ -11,7 +11,10 @@ of the run's ``checkpoint.pt`` beside it (the final agent, with its own actor). 
 ``encoder`` entry -- the :class:`~.encoders.PixelEncoder`'s spec and weights -- for a policy acting on the user
 observation (``obs_dim`` is then the number of proprio values beside the image); it holds no critic (the
 instructor reads the paper state). Policies without an encoder are still written as version 2, so older
-releases read them.
+releases read them. Version 4 is an ensemble (:func:`save_ensemble`, ``hysteroguide ensemble``): ``members``, each
+an actor's weights with its hidden sizes and log-std bounds (and, for the ``vote`` rule, its critic's Q weights),
+acting as one :class:`~.networks.ActorEnsemble` by its ``rule``; ``info.members`` names the files they came from
+(path and sha256). It holds no critic for the instructor and no encoder.
 """
 
 from __future__ import annotations
@@ -27,7 +30,7 @@ import torch
 
 from .._io import write_with
 from .encoders import PROPRIO_KEYS, PixelEncoder, proprio_dim
-from .networks import QEnsemble, TanhGaussianPolicy, ValueNetwork
+from .networks import ENSEMBLE_RULES, ActorEnsemble, QEnsemble, TanhGaussianPolicy, ValueNetwork
 
 if TYPE_CHECKING:
     from .sac import SAC
@@ -35,7 +38,8 @@ if TYPE_CHECKING:
 POLICY_FORMAT = "hysteroguide-policy"
 POLICY_VERSION = 2
 ENCODER_POLICY_VERSION = 3  # a policy with an image encoder (issue 15)
-READABLE_POLICY_VERSIONS = (1, 2, 3)
+ENSEMBLE_POLICY_VERSION = 4  # several actors acting as one
+READABLE_POLICY_VERSIONS = (1, 2, 3, 4)
 MAX_AGENT_STATES = 20_000  # agent states kept with the critic (a uniform subsample beyond this): ~1 MB [E]
 
 
@@ -119,7 +123,7 @@ class TrainedPolicy:
     """A deterministic policy ``action = policy(obs)`` (the tanh of the Gaussian mean); ``critic`` when the file
     holds one (see the module doc)."""
 
-    net: TanhGaussianPolicy
+    net: TanhGaussianPolicy | ActorEnsemble
     obs_dim: int
     act_dim: int
     env_settings: dict[str, Any]
@@ -174,6 +178,54 @@ def save_policy(path: str | Path, net: TanhGaussianPolicy, *, obs_dim: int, act_
     return write_with(path, lambda p: torch.save(data, p))
 
 
+def save_ensemble(path: str | Path, members: list[TrainedPolicy], rule: str = "mean") -> Path:
+    """Write the policy file (format version 4) of ``members`` acting as one by ``rule`` (``mean`` or ``vote``, see
+    :class:`~.networks.ActorEnsemble`). They must act on the paper observation and share their observation and
+    action sizes and their env settings (what they were trained on); for the vote each must hold its critic (a
+    policy file written since issue 10, or a vote ensemble). :class:`PolicyError` names the first that does not.
+    An ensemble among the members adds its own members."""
+    if rule not in ENSEMBLE_RULES:
+        raise PolicyError(f"ensemble rule {rule!r}: choose one of {', '.join(ENSEMBLE_RULES)}")
+    if len(members) < 2:
+        raise PolicyError(f"an ensemble needs at least 2 policies, got {len(members)}")
+    first = members[0]
+    entries, sources = [], []
+    for m in members:
+        name = m.path or "policy"
+        if m.encoder is not None:
+            raise PolicyError(f"{name}: acts on the user observation (the endoscope image); an ensemble takes "
+                              f"policies of the paper observation")
+        if (m.obs_dim, m.act_dim) != (first.obs_dim, first.act_dim):
+            raise PolicyError(f"{name}: observations ({m.obs_dim},) and actions ({m.act_dim},), against "
+                              f"({first.obs_dim},) and ({first.act_dim},) of {first.path}")
+        if m.env_settings != first.env_settings:
+            keys = sorted(k for k in set(m.env_settings) | set(first.env_settings)
+                          if m.env_settings.get(k) != first.env_settings.get(k))
+            raise PolicyError(f"{name}: trained on other env settings than {first.path} ({', '.join(keys)})")
+        if isinstance(m.net, ActorEnsemble):
+            nets, critics = list(m.net.members), list(m.net.critics) if m.net.critics is not None else None
+        else:
+            nets, critics = [m.net], [m.critic.q] if m.critic is not None else None
+        if rule == "vote" and critics is None:
+            raise PolicyError(f"{name}: holds no critic, which the vote needs (a policy file from before issue 10, "
+                              f"or a mean ensemble); use --rule mean")
+        for i, net in enumerate(nets):
+            entry = {"hidden_sizes": list(net.hidden), "log_std_bounds": [net.log_std_min, net.log_std_max],
+                     "state_dict": {k: v.detach().clone() for k, v in net.state_dict().items()}}
+            if rule == "vote":
+                q = critics[i]
+                entry["q"] = {"hidden_sizes": list(q.hidden_sizes), "n_critics": q.members,
+                              "layer_norm": q.layer_norm,
+                              "state_dict": {k: v.detach().clone() for k, v in q.state_dict().items()}}
+            entries.append(entry)
+        digest = hashlib.sha256(Path(m.path).read_bytes()).hexdigest() if m.path is not None else None
+        sources.append({"path": str(m.path) if m.path is not None else None, "sha256": digest, "info": m.info})
+    data = {"format": POLICY_FORMAT, "version": ENSEMBLE_POLICY_VERSION, "obs_dim": first.obs_dim,
+            "act_dim": first.act_dim, "rule": rule, "members": entries, "env_settings": first.env_settings,
+            "info": {"ensemble": rule, "members": sources}}
+    return write_with(path, lambda p: torch.save(data, p))
+
+
 def read_versioned(path: str | Path, fmt: str, version: int | tuple[int, ...], what: str,
                    error: type[ValueError]) -> dict[str, Any]:
     """A dict saved with ``torch.save`` carrying ``format`` = fmt and ``version`` (one of ``version`` when a
@@ -199,6 +251,8 @@ def load_policy(path: str | Path) -> TrainedPolicy:
     path = Path(path)
     data = read_versioned(path, POLICY_FORMAT, READABLE_POLICY_VERSIONS, "policy file", PolicyError)
     try:
+        if data["version"] == ENSEMBLE_POLICY_VERSION:
+            return _load_ensemble(path, data)
         lo, hi = data["log_std_bounds"]
         encoder = None
         if data.get("encoder") is not None:
@@ -217,6 +271,27 @@ def load_policy(path: str | Path) -> TrainedPolicy:
                          dict(data.get("info") or {}), path, critic, encoder)
 
 
+def _load_ensemble(path: Path, data: dict[str, Any]) -> TrainedPolicy:
+    obs_dim, act_dim = int(data["obs_dim"]), int(data["act_dim"])
+    nets, critics = [], []
+    rule = str(data["rule"])
+    for m in data["members"]:
+        lo, hi = m["log_std_bounds"]
+        net = TanhGaussianPolicy(obs_dim, act_dim, tuple(int(h) for h in m["hidden_sizes"]), lo, hi)
+        net.load_state_dict(m["state_dict"])
+        nets.append(net)
+        if rule == "vote":
+            c = m["q"]
+            q = QEnsemble(obs_dim, act_dim, tuple(int(h) for h in c["hidden_sizes"]), int(c["n_critics"]),
+                          layer_norm=bool(c["layer_norm"]))
+            q.load_state_dict(c["state_dict"])
+            critics.append(q)
+    net = ActorEnsemble(nets, rule, critics if rule == "vote" else None)
+    net.eval()
+    return TrainedPolicy(net, obs_dim, act_dim, dict(data.get("env_settings") or {}), dict(data.get("info") or {}),
+                         path)
+
+
 def load_critic(path: str | Path) -> PolicyCritic:
     """The critic that goes with the policy file ``path``: its own ``critic`` entry (format 2), else the final
     agent of the training run's ``checkpoint.pt`` beside it (critic, its actor and its replay states -- an
@@ -225,6 +300,9 @@ def load_critic(path: str | Path) -> PolicyCritic:
     policy = load_policy(path)
     if policy.critic is not None:
         return policy.critic
+    if isinstance(policy.net, ActorEnsemble):  # a checkpoint.pt beside it would be some other agent's critic
+        raise PolicyError(f"{path}: an ensemble of {len(policy.net.members)} policies holds no critic; the critic's "
+                          f"opinion needs one of its members' policy files")
     if policy.encoder is not None:
         raise PolicyError(f"{path}: the policy acts on the user observation (the endoscope image); the instructor's "
                           f"critic reads the paper state, so use a policy trained with the paper observation")

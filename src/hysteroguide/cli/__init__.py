@@ -12,7 +12,20 @@ from __future__ import annotations
 import typer
 
 from .. import __version__
-from . import anatomy, assess, demos, evaluate, haptic, instructor, reproduce, simulate, sweep, train, trainer
+from . import (
+    anatomy,
+    assess,
+    demos,
+    ensemble,
+    evaluate,
+    haptic,
+    instructor,
+    reproduce,
+    simulate,
+    sweep,
+    train,
+    trainer,
+)
 from ._common import console, fail, load_params
 
 app = typer.Typer(
@@ -33,6 +46,7 @@ app.command()(simulate.simulate)
 app.command()(simulate.metrics)
 app.add_typer(demos.demos_app, name="demos")
 app.command()(train.train)
+app.command()(ensemble.ensemble)
 app.command()(evaluate.play)
 app.command()(evaluate.evaluate)
 app.command()(reproduce.reproduce)

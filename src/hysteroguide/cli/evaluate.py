@@ -116,7 +116,9 @@ def evaluate(
 
     ev = _run_policy(policy, episodes, seed, anatomy, set_, workers=workers, address=address)
     ev.save(out)
-    summary = {"policy": str(policy), "seed": seed, **ev.summary()}
+    from ..provenance import environment
+
+    summary = {"policy": str(policy), "seed": seed, **ev.summary(), "environment": environment()}
     _print_attempts(f"Policy {policy}: median ± SD over {episodes} episodes", summary)
     if expert_metrics is not None:
         summary["comparison"] = compare_cohorts(ev.metrics, expert_metrics)
@@ -141,6 +143,7 @@ def _evaluate_split(policy: Path, out: Path, split: str, episodes: int, seed: in
     from .._io import write_json
     from ..evaluation.bank import bank_results, evaluate_on_bank
     from ..experts.bank_cohort import is_bank_cohort
+    from ..provenance import environment
 
     torch.set_num_threads(1)
     if not 1 <= episodes <= 10_000:
@@ -165,7 +168,7 @@ def _evaluate_split(policy: Path, out: Path, split: str, episodes: int, seed: in
             fail(f"--experts {experts}: {exc}")
     for entry, ev in zip(built.entries, evaluations, strict=True):
         ev.save(out / f"anatomy_{entry.index:03d}")
-    summary = {"policy": str(policy), "split": split, "bank": spec.tag, **summary}
+    summary = {"policy": str(policy), "split": split, "bank": spec.tag, **summary, "environment": environment()}
     if comparison is not None:
         summary["comparison"] = comparison
         for name, c in comparison["per_stratum"].items():
@@ -175,7 +178,7 @@ def _evaluate_split(policy: Path, out: Path, split: str, episodes: int, seed: in
             console.print(f"left out (impassable for the experts): {comparison['left_out_impassable']}")
     write_json(out / "summary.json", summary)
     write_json(out / "results.json", {"policy": str(policy), "split": split, "bank": spec.tag,
-                                      **bank_results(summary, comparison)})
+                                      **bank_results(summary, comparison), "environment": summary["environment"]})
     if json_path is not None:
         write_json(json_path, summary)
     table = Table("stratum", "anatomies", "success", "F_max (N)", "t_e (s)", "F_i (N·s)", "F_FFT",

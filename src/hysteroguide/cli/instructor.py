@@ -98,22 +98,28 @@ def evaluate_cmd(
 
     from .._io import json_default, write_json
     from ..evaluation.instructor_study import read_attempts, run_study, study_identity
+    from ..provenance import differences, environment
     from ..report.instructor_study import write_study_report
 
     identity = json.loads(json.dumps(study_identity(config, policy, experts, params), default=json_default))
     done_rows: list[dict] = []
     if resume:
         started = json.loads((out / "study.json").read_text())
-        differ = sorted(k for k in set(identity) | set(started) if identity.get(k) != started.get(k))
+        differ = sorted(k for k in (set(identity) | set(started)) - {"environment"}
+                        if identity.get(k) != started.get(k))
         if differ:
             fail(f"--resume: {out} was started with other {', '.join(differ)}; give the same options (nothing "
                  "was changed)")
+        changed = differences(started.get("environment"), environment())
+        if changed:  # allowed (a study may outlive a reinstall), but its attempts then mix two stacks: say so
+            console.print(f"[yellow]warning:[/] {out} was started with another numerical stack or machine "
+                          f"({'; '.join(changed)}); its attempts may differ in the last digits from this run's")
         if (out / "attempts.jsonl").is_file():
             done_rows = read_attempts(out / "attempts.jsonl", repair=True)
         console.print(f"resuming {out}: {len(done_rows)} attempts already measured")
     else:
         out.mkdir(parents=True, exist_ok=True)
-        write_json(out / "study.json", identity)
+        write_json(out / "study.json", {**identity, "environment": environment()})
     with rollouts(address, workers) if address is not None else nullcontext() as mapper, progress_bar() as bar:
         task = bar.add_task("novice attempts", total=n * len(config.arms))
 

@@ -43,6 +43,7 @@ from ..experts.novice import NOVICE_TRIAL_LIMIT_S
 from ..experts.trials import Mapper
 from ..instructor.config import InstructorConfig
 from ..metrics import PAPER_METRICS, attempt_metrics
+from ..provenance import environment
 from .follower import ARMS, SHAM_DESIGN, CueFollower, FollowerConfig
 from .instructor_stats import BOOTSTRAP_RESAMPLES, finite_median, goals, summarise
 
@@ -309,6 +310,7 @@ def run_study(config: StudyConfig, *, policy_path: str | Path, demos_root: str |
         "expert_values": {k: [float(getattr(m, k)) for m in experts] for k in PAPER_METRICS},
         "missing": missing,
         "timings": {"total_s": time.perf_counter() - t0, "workers": workers, "resumed_attempts": len(previous)},
+        "environment": environment(),  # the stack and machine the attempts of this run were measured with
     }
 
 

@@ -1,0 +1,36 @@
+"""``hysteroguide ensemble``: several trained policies acting as one (the mean of their deterministic actions)."""
+
+from __future__ import annotations
+
+from pathlib import Path
+from typing import Annotated
+
+import typer
+
+from ._common import console, fail
+
+
+def ensemble(
+    policy: Annotated[list[Path], typer.Option("--policy", help="A trained policy file (RUN_DIR/policy.pt); give "
+                                                                "two or more (repeat the option).")],
+    out: Annotated[Path, typer.Option(help="The ensemble's policy file to write (a new file).")],
+    rule: Annotated[str, typer.Option(help="mean: the mean of the members' actions; vote: the member's action that "
+                                           "their critics value most.")] = "mean",
+) -> None:
+    """Write one policy file that acts for several trained policies (e.g. the seeds of one training
+    configuration); 'evaluate', 'play' and the trainer read it like any policy file."""
+    from ..agents import PolicyError, load_policy, save_ensemble
+    from ..agents.networks import ENSEMBLE_RULES
+
+    if out.exists():
+        fail(f"--out {out}: already exists; choose a new file (nothing was changed)")
+    if rule not in ENSEMBLE_RULES:
+        fail(f"--rule {rule!r}: choose one of {', '.join(ENSEMBLE_RULES)}")
+    if out.suffix != ".pt":
+        fail(f"--out {out}: a policy file ends in .pt")
+    try:
+        members = [load_policy(p) for p in policy]
+        save_ensemble(out, members, rule)
+    except PolicyError as exc:
+        fail(str(exc))
+    console.print(f"wrote {out}: {len(members)} policies acting as one ({rule})")
