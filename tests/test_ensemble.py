@@ -98,23 +98,27 @@ def test_members_that_do_not_fit_together_are_refused(tmp_path):
 def test_the_ensemble_command(tmp_path):
     paths = [str(_policy(tmp_path / f"p{i}.pt", i)) for i in range(3)]
     out = tmp_path / "ens.pt"
-    res = runner.invoke(app, ["ensemble", *sum((["--policy", p] for p in paths), []), "--out", str(out)])
+    res = runner.invoke(app, ["ensemble", *sum((["--policy", p] for p in paths), []), "--rule", "mean",
+                              "--out", str(out)])
     assert res.exit_code == 0, res.output
-    assert len(load_policy(out).net.members) == 3
+    assert len(load_policy(out).net.members) == 3 and load_policy(out).net.rule == "mean"
     before = out.read_bytes()
     res = runner.invoke(app, ["ensemble", "--policy", paths[0], "--policy", paths[1], "--out", str(out)])
     assert res.exit_code == 2 and "already exists" in res.output and out.read_bytes() == before
-    res = runner.invoke(app, ["ensemble", "--policy", paths[0], "--out", str(tmp_path / "one.pt")])
+    res = runner.invoke(app, ["ensemble", "--policy", paths[0], "--rule", "mean", "--out", str(tmp_path / "one.pt")])
     assert res.exit_code == 2 and "at least 2" in res.output and not (tmp_path / "one.pt").exists()
     res = runner.invoke(app, ["ensemble", "--policy", paths[0], "--policy", str(tmp_path / "missing.pt"),
-                              "--out", str(tmp_path / "m.pt")])
+                              "--rule", "mean", "--out", str(tmp_path / "m.pt")])
     assert res.exit_code == 2 and "missing.pt: policy file not found" in res.output
-    res = runner.invoke(app, ["ensemble", "--policy", paths[0], "--policy", paths[1],
+    res = runner.invoke(app, ["ensemble", "--policy", paths[0], "--policy", paths[1], "--rule", "mean",
                               "--out", str(tmp_path / "e.json")])
     assert res.exit_code == 2 and "ends in .pt" in res.output
-    res = runner.invoke(app, ["ensemble", "--policy", paths[0], "--policy", paths[1], "--rule", "vote",
-                              "--out", str(tmp_path / "v.pt")])
+    res = runner.invoke(app, ["ensemble", "--policy", paths[0], "--policy", paths[1], "--out", str(tmp_path / "v.pt")])
     assert res.exit_code == 2 and "holds no critic" in res.output and not (tmp_path / "v.pt").exists()
+    critics = [str(_policy(tmp_path / f"c{i}.pt", i, critic=True)) for i in range(2)]
+    res = runner.invoke(app, ["ensemble", "--policy", critics[0], "--policy", critics[1],
+                              "--out", str(tmp_path / "v.pt")])
+    assert res.exit_code == 0 and load_policy(tmp_path / "v.pt").net.rule == "vote"  # the default rule
     res = runner.invoke(app, ["ensemble", "--policy", paths[0], "--policy", paths[1], "--rule", "best",
                               "--out", str(tmp_path / "b.pt")])
     assert res.exit_code == 2 and "--rule 'best'" in res.output

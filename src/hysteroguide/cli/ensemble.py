@@ -14,8 +14,10 @@ def ensemble(
     policy: Annotated[list[Path], typer.Option("--policy", help="A trained policy file (RUN_DIR/policy.pt); give "
                                                                 "two or more (repeat the option).")],
     out: Annotated[Path, typer.Option(help="The ensemble's policy file to write (a new file).")],
-    rule: Annotated[str, typer.Option(help="mean: the mean of the members' actions; vote: the member's action that "
-                                           "their critics value most.")] = "mean",
+    rule: Annotated[str, typer.Option(help="vote: the member's action that their critics value most (needs policy "
+                                           "files with their critic, as train writes them); mean: the mean of the "
+                                           "members' actions. The vote was the better on the bank's validation "
+                                           "split (README).")] = "vote",
 ) -> None:
     """Write one policy file that acts for several trained policies (e.g. the seeds of one training
     configuration); 'evaluate', 'play' and the trainer read it like any policy file."""
