@@ -1,4 +1,5 @@
-"""``hysteroguide ensemble``: several trained policies acting as one (the mean of their deterministic actions)."""
+"""``hysteroguide ensemble``: several trained policies acting as one (by their critics' vote, or by the mean of
+their actions)."""
 
 from __future__ import annotations
 
