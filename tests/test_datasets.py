@@ -249,7 +249,7 @@ def test_bad_trajectory_and_missing_dataset(recorded, env, tmp_path):
 def test_swap_without_renameat2_and_recovery(recorded, tmp_path, monkeypatch):
     import shutil
 
-    from hysteroguide.datasets import store
+    from hysteroguide.datasets import _generations
 
     root, _ = recorded
     shutil.copytree(root, tmp_path, dirs_exist_ok=True)
@@ -258,7 +258,7 @@ def test_swap_without_renameat2_and_recovery(recorded, tmp_path, monkeypatch):
     episode = RecordedEpisode(seed=demo.seed, observations=demo.observations, actions=demo.actions,
                               rewards=demo.rewards, terminations=demo.terminations, truncations=demo.truncations,
                               metadata={"note": "copy"})
-    monkeypatch.setattr(store, "_exchange", lambda a, b: False)  # the two-rename fallback
+    monkeypatch.setattr(_generations, "exchange", lambda a, b: False)  # the two-rename fallback
     assert DemoDataset(tmp_path).append(episode) == [2]
     assert len(load_demos(tmp_path)) == 3
     # a writer that died between the fallback's two renames: the live folder is gone, the old one is beside it

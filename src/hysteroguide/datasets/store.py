@@ -13,27 +13,24 @@ Layout under a root folder ``DIR`` (the folder ``MINARI_DATASETS_PATH`` points a
 so that ``MINARI_DATASETS_PATH=DIR minari.load_dataset("hysteroguide/cervical-passage/experts-v0")`` works and
 :func:`load_demos` reads the same data as numpy arrays.
 
-Atomic appends (copy-on-write): an append, under an exclusive lock (``.experts-v0.lock`` beside the dataset),
-builds the next generation of the whole dataset folder in a hidden sibling ``.experts-v0.tmp-*`` (``data/`` is
-copied, the immutable trajectory files are hard-linked), appends the episodes there through Minari's own storage
-API, writes their trajectories and the index, reads it all back to verify it, fsyncs it, and then swaps it with
-the live folder in one ``renameat2(RENAME_EXCHANGE)`` (Linux; elsewhere two renames, rolled back by the next
-writer if a crash falls between them). The live dataset is never written in place, so a crash at any point leaves
-either the old or the new dataset, never a partial episode; leftovers of a crashed writer are removed by the next
-one. The cost is a copy of ``data/`` per append: pass several episodes to one :meth:`DemoDataset.append` to batch.
-Readers take a shared lock while they read, and read everything but the trajectories eagerly.
+Atomic appends (copy-on-write): an append, under an exclusive lock (``.experts-v0.lock`` beside the dataset), builds
+the next generation of the whole dataset folder in a hidden sibling ``.experts-v0.tmp-*`` (``data/`` is copied, the
+immutable trajectory files are hard-linked), appends the episodes there through Minari's own storage API, writes
+their trajectories and the index, reads it all back to verify it, fsyncs it, and then swaps it with the live folder
+in one ``renameat2(RENAME_EXCHANGE)`` (Linux; elsewhere two renames, rolled back by the next writer if a crash falls
+between them; the locks and swaps are :mod:`hysteroguide.datasets._generations`). The live dataset is never written
+in place, so a crash at any point leaves either the old or the new dataset, never a partial episode; leftovers of a
+crashed writer are removed by the next one. The cost is a copy of ``data/`` per append: pass several episodes to one
+:meth:`DemoDataset.append` to batch. Readers take a shared lock while they read, and read everything but the
+trajectories eagerly.
 """
 
 from __future__ import annotations
 
-import contextlib
-import ctypes
 import dataclasses
 import json
 import os
 import shutil
-import threading
-import uuid
 from collections.abc import Iterable, Iterator, Mapping, Sequence
 from dataclasses import dataclass
 from pathlib import Path
@@ -46,14 +43,10 @@ from .. import __version__
 from .._io import json_default, write_json
 from ..envs.settings import env_settings
 from ..trajectory import Trajectory, TrajectoryError
+from . import _generations as _gen
 from .recorder import DEFAULT_INFO_KEYS, EpisodeRecorder, RecordedEpisode
 
 REWARD_TERMS = ("checkpoint", "force", "time", "distance")  # RewardWeights' fields; info keys reward_<name>
-
-try:  # POSIX advisory locks; elsewhere appends are not protected against concurrent writers
-    import fcntl
-except ImportError:  # pragma: no cover
-    fcntl = None  # type: ignore[assignment]
 
 DEFAULT_DATASET_ID = "hysteroguide/cervical-passage/experts-v0"
 AUTHOR = "hysteroguide synthetic cohort"
@@ -234,8 +227,8 @@ class DemoDataset:
         self.path = dataset_dir(root, dataset_id)
         if not self.path.parent.is_dir():
             raise DatasetError(f"{self.path}: no dataset {dataset_id!r} (folder not found)")
-        with _lock(self.path):
-            _recover(self.path)
+        with _gen.lock(self.path):
+            _gen.recover(self.path)
             meta = _read_metadata(self.path, dataset_id)
         self.observation_space = _deserialize_space(meta, "observation_space", self.path)
         self.action_space = _deserialize_space(meta, "action_space", self.path)
@@ -250,8 +243,8 @@ class DemoDataset:
         from minari.dataset.minari_storage import MinariStorage
 
         path = dataset_dir(root, dataset_id)
-        with _lock(path):
-            _recover(path)
+        with _gen.lock(path):
+            _gen.recover(path)
             if path.exists():
                 if not exist_ok:
                     raise DatasetError(f"{path}: a dataset already exists (pass exist_ok=True to append to it)")
@@ -281,7 +274,7 @@ class DemoDataset:
                     metadata[key] = value
             if author_email is not None:
                 metadata["author_email"] = {author_email}
-            tmp = _sibling(path, "tmp")
+            tmp = _gen.sibling(path, "tmp")
             try:
                 tmp.mkdir()
                 storage = MinariStorage.new(tmp / DATA_DIR, observation_space=env.observation_space,
@@ -291,9 +284,9 @@ class DemoDataset:
                 (tmp / TRAJECTORY_DIR).mkdir()
                 write_json(tmp / INDEX_FILE, {"format": INDEX_FORMAT, "dataset_id": dataset_id, "episodes": []})
                 _read(tmp, dataset_id)
-                _fsync_tree(tmp)
+                _gen.fsync_tree(tmp)
                 os.rename(tmp, path)
-                _fsync_dir(path.parent)
+                _gen.fsync_dir(path.parent)
             finally:
                 if tmp.exists():
                     shutil.rmtree(tmp, ignore_errors=True)
@@ -301,7 +294,7 @@ class DemoDataset:
         return cls(root, dataset_id)
 
     def __len__(self) -> int:
-        with _lock(self.path, shared=True):
+        with _gen.lock(self.path, shared=True):
             return len(_read_index(self.path)["episodes"])
 
     def __repr__(self) -> str:
@@ -325,14 +318,14 @@ class DemoDataset:
             return []
         for ep in episodes:
             self._check_episode(ep)
-        with _lock(self.path):
-            _recover(self.path)
+        with _gen.lock(self.path):
+            _gen.recover(self.path)
             index = _read_index(self.path)
             n0 = len(index["episodes"])
             ids = list(range(n0, n0 + len(episodes)))
-            tmp = _sibling(self.path, "tmp")
+            tmp = _gen.sibling(self.path, "tmp")
             try:
-                _copy_generation(self.path, tmp)
+                _gen.copy_generation(self.path, tmp, DATA_DIR)
                 storage = MinariStorage.read(tmp / DATA_DIR)
                 if storage.total_episodes != n0:
                     raise DatasetError(f"{self.path / DATA_DIR / METADATA_FILE}: {storage.total_episodes} episodes, "
@@ -363,8 +356,8 @@ class DemoDataset:
                 index["episodes"].extend(records)
                 write_json(tmp / INDEX_FILE, index)
                 _read(tmp, self.dataset_id, check_from=n0)  # verify before it goes live
-                _fsync_tree(tmp)
-                old = _swap(tmp, self.path)
+                _gen.fsync_tree(tmp)
+                old = _gen.swap(tmp, self.path)
                 shutil.rmtree(old, ignore_errors=True)
             finally:
                 if tmp.exists():
@@ -409,7 +402,7 @@ def dataset_dir(root: str | os.PathLike, dataset_id: str = DEFAULT_DATASET_ID) -
 def load_demos(root: str | os.PathLike, dataset_id: str = DEFAULT_DATASET_ID) -> Demos:
     """Read a dataset written by :class:`DemoDataset`; :class:`DatasetError` names the file at fault."""
     path = dataset_dir(root, dataset_id)
-    with _lock(path, shared=True):
+    with _gen.lock(path, shared=True):
         return _read(path, dataset_id)
 
 
@@ -576,124 +569,6 @@ def _h5py():
 
 def _one_line(exc: BaseException | str) -> str:
     return " ".join(str(exc).split())
-
-
-def _sibling(path: Path, kind: str) -> Path:
-    return path.with_name(f".{path.name}.{kind}-{uuid.uuid4().hex[:12]}")
-
-
-_held = threading.local()
-
-
-@contextlib.contextmanager
-def _lock(path: Path, *, shared: bool = False) -> Iterator[None]:
-    """Advisory lock on ``.NAME.lock`` beside the dataset (shared for readers, exclusive for writers).
-
-    Re-entrant within a thread (flock would otherwise deadlock against the same thread's own lock).
-    """
-    lock_file = path.with_name(f".{path.name}.lock")
-    held: set[str] = _held.__dict__.setdefault("paths", set())
-    key = str(lock_file.absolute())
-    if key in held:
-        yield
-        return
-    fh = None
-    if fcntl is not None:
-        try:
-            if not shared:
-                path.parent.mkdir(parents=True, exist_ok=True)
-            fh = open(lock_file, "a")  # noqa: SIM115
-        except OSError:
-            if not shared:
-                raise
-            fh = None  # a read-only or missing folder: read without a lock
-    try:
-        if fh is not None:
-            fcntl.flock(fh, fcntl.LOCK_SH if shared else fcntl.LOCK_EX)
-        held.add(key)
-        yield
-    finally:
-        held.discard(key)
-        if fh is not None:
-            fh.close()  # releases the lock
-
-
-def _recover(path: Path) -> None:
-    """Clean up after a crashed writer (called under the exclusive lock)."""
-    if not path.parent.is_dir():
-        return
-    leftovers = sorted(p for p in path.parent.iterdir()
-                       if p.name.startswith((f".{path.name}.tmp-", f".{path.name}.old-")) and p.is_dir())
-    if not path.exists():
-        olds = [p for p in leftovers if p.name.startswith(f".{path.name}.old-")]
-        if olds:  # a two-rename swap was cut between its renames: roll back to the last committed dataset
-            os.rename(olds[0], path)
-            leftovers.remove(olds[0])
-    for p in leftovers:
-        shutil.rmtree(p, ignore_errors=True)
-
-
-def _copy_generation(src: Path, dst: Path) -> None:
-    """Copy the dataset folder: ``data/`` (written in place by Minari) really, everything else by hard link."""
-
-    def link_or_copy(a: str, b: str) -> None:
-        try:
-            os.link(a, b)
-        except OSError:
-            shutil.copy2(a, b)
-
-    shutil.copytree(src, dst, copy_function=link_or_copy, ignore=lambda d, names: [DATA_DIR] if d == str(src)
-                    else [])
-    shutil.copytree(src / DATA_DIR, dst / DATA_DIR, copy_function=shutil.copy2)
-
-
-def _swap(new: Path, live: Path) -> Path:
-    """Make ``new`` the live folder; return the path now holding the previous generation (to delete)."""
-    if _exchange(new, live):
-        _fsync_dir(live.parent)
-        return new
-    old = _sibling(live, "old")
-    os.rename(live, old)
-    os.rename(new, live)
-    _fsync_dir(live.parent)
-    return old
-
-
-def _exchange(a: Path, b: Path) -> bool:
-    """Atomically exchange two paths with Linux ``renameat2(RENAME_EXCHANGE)``; False where unsupported."""
-    try:
-        libc = ctypes.CDLL(None, use_errno=True)
-        renameat2 = libc.renameat2
-    except (OSError, AttributeError):
-        return False
-    at_fdcwd, rename_exchange = -100, 2
-    renameat2.argtypes = [ctypes.c_int, ctypes.c_char_p, ctypes.c_int, ctypes.c_char_p, ctypes.c_uint]
-    renameat2.restype = ctypes.c_int
-    return renameat2(at_fdcwd, os.fsencode(a), at_fdcwd, os.fsencode(b), rename_exchange) == 0
-
-
-def _fsync_tree(root: Path) -> None:
-    for dirpath, _dirs, files in os.walk(root):
-        for name in files:
-            fd = os.open(os.path.join(dirpath, name), os.O_RDONLY)
-            try:
-                os.fsync(fd)
-            finally:
-                os.close(fd)
-        _fsync_dir(Path(dirpath))
-
-
-def _fsync_dir(path: Path) -> None:
-    try:
-        fd = os.open(path, os.O_RDONLY)
-    except OSError:
-        return
-    try:
-        os.fsync(fd)
-    except OSError:
-        pass
-    finally:
-        os.close(fd)
 
 
 def _write_namespace_markers(root: Path, dataset_id: str) -> None:
