@@ -322,6 +322,21 @@ def test_the_shipped_reward_sensitivity_file_and_its_smoke_test():
     assert smoke.trials()[0].env["max_episode_time_s"] == 1.0
 
 
+def test_the_table_names_what_sets_each_point_apart():
+    from hysteroguide.cli.sweep import point_labels
+    from hysteroguide.experiments.spec import load_sweep
+
+    spec = load_sweep(Path(__file__).parent.parent / "examples" / "sweeps" / "reward-sensitivity.toml")
+    labels = point_labels(spec.points(), spec.search)
+    assert labels[:3] == ["base", "checkpoint=50", "checkpoint=100"] and labels[-1] == "distance=1.6"
+    assert len(set(labels)) == 17  # every point told apart by the one coefficient that moved
+    grid = parse_sweep({"preset": "fast", "episodes": 2, "seeds": [0], "metric": "eval/success_rate",
+                        "parameters": {"reward.force": [1.0, 4.0], "reward.time": [0.1]}}).points()
+    assert point_labels(grid, "grid") == ["force=1", "force=4"]  # the constant axis left out
+    assert point_labels(grid[:1], "grid") == ["force=1, time=0.1"]  # one point: all of it
+    assert point_labels([{}], "grid") == ["-"]
+
+
 def test_a_relative_demos_path_is_taken_from_the_sweep_files_folder(tmp_path, monkeypatch):
     from hysteroguide.experiments.spec import load_sweep
 

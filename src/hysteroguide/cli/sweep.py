@@ -96,13 +96,33 @@ def _print_points(summary: dict) -> None:
     table = Table("point", "settings", "seeds", f"{metric} median", "mean [95 % CI]", "F_i (N·s)", "t_e (s)",
                   title=f"Sweep: per point (best by {metric}, {summary['mode']})")
     best = (summary.get("best") or {}).get("point")
-    for p in summary["points"]:
+    labels = point_labels([p["config"] for p in summary["points"]], summary["spec"]["search"])
+    for p, cfg in zip(summary["points"], labels, strict=True):
         m = p["metrics"][metric]
         fi, te = p["metrics"]["eval/integral_force_Ns"], p["metrics"]["eval/execution_time_s"]
-        cfg = ", ".join(f"{k.split('.')[-1]}={v:.4g}" if isinstance(v, float) else f"{k.split('.')[-1]}={v}"
-                        for k, v in p["config"].items()) or "-"
         table.add_row(f"{p['point']}{' *' if p['point'] == best else ''}", cfg, f"{p['n_finished']}/{p['n_seeds']}",
                       "-" if m is None else f"{m['median']:.3g}",
                       "-" if m is None else f"{m['mean']:.3g} [{m['ci95_low']:.3g}, {m['ci95_high']:.3g}]",
                       "-" if fi is None else f"{fi['median']:.3g}", "-" if te is None else f"{te['median']:.3g}")
     console.print(table)
+
+
+def point_labels(configs: list[dict], search: str) -> list[str]:
+    """Short names of the points for the table: only what sets a point apart.
+
+    A one-at-a-time sweep's first point is the base, ``base``, and every other point names the one parameter that
+    moved; otherwise each point names the parameters that are not the same at every point (all of them where none
+    differs; ``-`` for a point without parameters).
+    """
+    def show(key: str, value: object) -> str:
+        name = key.split(".")[-1]
+        return f"{name}={value:.4g}" if isinstance(value, float) else f"{name}={value}"
+
+    if search == "one-at-a-time" and configs:
+        base = configs[0]
+        return ["base"] + [", ".join(show(k, v) for k, v in c.items() if v != base.get(k)) or "base"
+                           for c in configs[1:]]
+    keys = list(configs[0]) if configs else []
+    varying = [k for k in keys if len({repr(c.get(k)) for c in configs}) > 1] or keys
+    return [", ".join(show(k, c[k]) for k in varying) or "-" for c in configs]
+
