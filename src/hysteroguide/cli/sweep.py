@@ -6,7 +6,7 @@ from pathlib import Path
 from typing import Annotated
 
 import typer
-from rich.table import Table
+from rich.table import Column, Table
 
 from ._common import OutOpt, console, fail, progress_bar
 
@@ -93,10 +93,11 @@ def sweep(
 
 def _print_points(summary: dict) -> None:
     metric = summary["metric"]
-    table = Table("point", "settings", "seeds", f"{metric} median", "mean [95 % CI]", "F_i (N·s)", "t_e (s)",
+    labels = point_labels([p["config"] for p in summary["points"]], summary["spec"]["search"])
+    table = Table("point", Column("settings", no_wrap=True, min_width=max(map(len, labels), default=8)), "seeds",
+                  f"{metric.removeprefix('eval/')} median", "mean [95 % CI]", "F_i (N·s)", "t_e (s)",
                   title=f"Sweep: per point (best by {metric}, {summary['mode']})")
     best = (summary.get("best") or {}).get("point")
-    labels = point_labels([p["config"] for p in summary["points"]], summary["spec"]["search"])
     for p, cfg in zip(summary["points"], labels, strict=True):
         m = p["metrics"][metric]
         fi, te = p["metrics"]["eval/integral_force_Ns"], p["metrics"]["eval/execution_time_s"]
