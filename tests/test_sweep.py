@@ -18,10 +18,10 @@ from typer.testing import CliRunner
 
 from hysteroguide.cli import app
 from hysteroguide.experiments import ray_available
-from hysteroguide.experiments.spec import TRIAL_METRICS, SweepError, parse_sweep
+from hysteroguide.experiments.spec import LEARNING_METRICS, TRIAL_METRICS, SweepError, parse_sweep
 from hysteroguide.experiments.stats import iqm
 from hysteroguide.experiments.sweep import point_summary
-from hysteroguide.experiments.trial import read_final, run_trial
+from hysteroguide.experiments.trial import learning_metrics, read_final, run_trial
 
 runner = CliRunner()
 
@@ -29,6 +29,11 @@ BASE = {"schedule.pretrain_updates": 20, "schedule.learning_starts": 32, "sac.ba
         "schedule.buffer_size": 20000, "schedule.eval_every": 0, "env.max_episode_time_s": 1.5,
         "anatomy.target_tetrahedra": 500, "anatomy.target_collision_triangles": 1500,
         "anatomy.target_visual_faces": 4000}
+
+
+def _with_learning(final: dict, trial_dir: Path) -> dict:
+    """A trial's final metrics with what its training log says of how it learned, as the sweep gathers them."""
+    return final["metrics"] | learning_metrics(trial_dir / "run")
 
 
 def sweep_toml(demos: Path, *, episodes: int = 2, extra: str = "") -> str:
@@ -198,7 +203,8 @@ def test_a_tiny_sweep_end_to_end_on_local_ray(local_ray, small_demos, tmp_path):
     assert data["complete"] and data["n_trials"] == 4 and data["n_finished"] == 4
     assert [t["id"] for t in data["trials"]] == ["p000-s0", "p000-s1", "p001-s0", "p001-s1"]
     for t in data["trials"]:
-        assert t["status"] == "finished" and set(t["metrics"]) == set(TRIAL_METRICS) and t["episodes"] == 2
+        assert t["status"] == "finished" and set(t["metrics"]) == set(TRIAL_METRICS) | set(LEARNING_METRICS)
+        assert t["episodes"] == 2 and t["metrics"]["train/episodes"] == 2.0
         run = out / t["id"] / "run"
         for name in ("config.toml", "metrics.jsonl", "policy.pt", "checkpoint.pt"):
             assert (run / name).is_file(), (t["id"], name)
@@ -210,7 +216,8 @@ def test_a_tiny_sweep_end_to_end_on_local_ray(local_ray, small_demos, tmp_path):
     # the same trial run here, one by one, without Ray: the same numbers
     spec = parse_sweep(_toml(cfg), source=str(cfg))
     serial = run_trial(spec.trials()[3], tmp_path / "serial")
-    assert serial["metrics"] == data["trials"][3]["metrics"] and serial["env_steps"] == data["trials"][3]["env_steps"]
+    assert _with_learning(serial, tmp_path / "serial") == data["trials"][3]["metrics"]
+    assert serial["env_steps"] == data["trials"][3]["env_steps"]
 
 
 def _toml(path: Path) -> dict:
@@ -266,7 +273,7 @@ def test_an_interrupted_sweep_resumes_with_the_same_results(local_ray, small_dem
     for trial, row in zip(spec.trials(), data["trials"], strict=True):
         if trial.id in unfinished[:1]:  # one interrupted trial, rerun here one by one
             serial = run_trial(trial, tmp_path / "serial" / trial.id)
-            assert serial["metrics"] == row["metrics"], trial.id
+            assert _with_learning(serial, tmp_path / "serial" / trial.id) == row["metrics"], trial.id
     cfg2 = tmp_path / "other.toml"
     cfg2.write_text(sweep_toml(root, episodes=4))
     res = runner.invoke(app, ["sweep", "--config", str(cfg2), "--out", str(out), "--resume"])
@@ -365,6 +372,14 @@ def test_summarise_only_rewrites_the_results_of_the_finished_trials_and_runs_not
         (out / t.id).mkdir()
         metrics = {m: 1.0 for m in TRIAL_METRICS} | {"eval/integral_force_Ns": 10.0 / t.values["reward.force"]}
         (out / t.id / "final.json").write_text(json.dumps({"id": t.id, "metrics": metrics, "episodes": 2}))
+        if t.seed == 0:  # a training log: 2 of 3 episodes passed, one ran to the time limit (evaluation rows between)
+            (out / t.id / "run").mkdir()
+            log = [{"episode": 0, "phase": "pretrain"},
+                   {"episode": 1, "rollout/success": 1.0, "rollout/outcome": "success"},
+                   {"episode": 2, "rollout/success": 0.0, "rollout/outcome": "time_limit"},
+                   {"episode": 2, "eval/success_rate": 0.5},
+                   {"episode": 3, "rollout/success": 1.0, "rollout/outcome": "success"}]
+            (out / t.id / "run" / "metrics.jsonl").write_text("".join(json.dumps(r) + "\n" for r in log) + '{"torn')
     res = runner.invoke(app, ["sweep", "--config", str(cfg), "--out", str(out), "--summarise-only"])
     assert res.exit_code == 2 and "--summarise-only needs --resume" in res.output
     res = runner.invoke(app, ["sweep", "--config", str(cfg), "--out", str(out), "--resume", "--summarise-only"])
@@ -375,5 +390,11 @@ def test_summarise_only_rewrites_the_results_of_the_finished_trials_and_runs_not
     cell = data["sensitivity"]["parameters"]["reward.force"]["eval/integral_force_Ns"]
     assert [e["value"] for e in cell["per_value"]] == [1.0, 2.0, 4.0] and cell["per_value"][2]["n"] == 0
     assert cell["largest_move"]["diff"] == pytest.approx(10.0 - 5.0)
-    assert (out / "sensitivity.md").read_text().count("| reward.force |") == 3  # success (ranked), F_i, t_e
+    # success (ranked), F_i, t_e, and from the training log the share of training episodes passed, episodes trained
+    assert (out / "sensitivity.md").read_text().count("| reward.force |") == 5
+    learned = {t["seed"]: t["metrics"] for t in data["trials"] if t["status"] == "finished"}
+    assert learned[0]["train/success_rate"] == pytest.approx(2 / 3) and learned[0]["train/episodes"] == 3.0
+    assert learned[0]["train/time_limit_rate"] == pytest.approx(1 / 3)
+    assert learned[1]["train/success_rate"] is None  # no training log: undefined, never a number
+    assert "train/success_rate" in (out / "sweep.csv").read_text().splitlines()[0]
     assert not (out / "tuner.pkl").exists()  # nothing ran

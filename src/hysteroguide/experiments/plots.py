@@ -20,15 +20,20 @@ from .stats import seed_stats  # noqa: E402
 
 LABELS = {"eval/success_rate": "success rate", "eval/mean_return": "mean return",
           "eval/max_force_N": "F_max (N)", "eval/integral_force_Ns": "F_i (N·s)",
-          "eval/execution_time_s": "t_e (s)", "eval/force_fft": "F_FFT 1-13 Hz"}
+          "eval/execution_time_s": "t_e (s)", "eval/force_fft": "F_FFT 1-13 Hz",
+          "train/success_rate": "training successes", "train/time_limit_rate": "training time limits",
+          "train/episodes": "episodes trained"}
 SHOWN = ("eval/success_rate", "eval/integral_force_Ns", "eval/execution_time_s")  # the reward study's questions
+# and how the trial learned (the paper's claim is about learning: "does not always converge")
+LEARNING_SHOWN = ("train/success_rate", "train/episodes")
 
 
 def sensitivity(spec: SweepSpec, rows: list[dict[str, Any]], path: str | Path) -> Path:
-    """One column per swept parameter, one row per metric (the ranked one, then success, F_i and t_e); in a
+    """One column per swept parameter, one row per metric (the ranked one, then success, F_i and t_e, then the share
+    of training episodes that passed and the episodes trained); in a
     one-at-a-time sweep each column shows the points where only its parameter moved (and the base point). Seeds
     are points, the median over seeds a line, the bootstrap 95 % band of the mean shaded."""
-    metrics = list(dict.fromkeys([spec.metric, *SHOWN]))
+    metrics = list(dict.fromkeys([spec.metric, *SHOWN, *LEARNING_SHOWN]))
     params = list(spec.parameters)
     done = [r for r in rows if r["status"] == "finished"]
     fig, axes = plt.subplots(len(metrics), len(params), figsize=(3.2 * len(params) + 0.6, 2.4 * len(metrics)),

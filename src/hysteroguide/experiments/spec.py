@@ -56,6 +56,11 @@ LIST_SEARCHES = ("grid", "one-at-a-time")
 # the final metrics of a trial (experiments.trial.final_metrics) and the direction that is better
 TRIAL_METRICS = {"eval/success_rate": "max", "eval/max_force_N": "min", "eval/integral_force_Ns": "min",
                  "eval/execution_time_s": "min", "eval/force_fft": "min", "eval/mean_return": "max"}
+# what the training log says of how the trial learned (experiments.trial.learning_metrics): the share of its
+# training episodes that passed, the share that ran to the time limit (the paper's failure, "learning to stay idle
+# in the proximity of one of the checkpoints"), and the episodes it trained (the stopping rule's episode; the budget
+# where it never fired). Analysed beside TRIAL_METRICS, not ranked by.
+LEARNING_METRICS = {"train/success_rate": "max", "train/time_limit_rate": "min", "train/episodes": "min"}
 RESERVED = {"schedule.seed": "seeds", "schedule.episodes": "episodes"}  # set at the top level of the file
 TOP_KEYS = ("preset", "episodes", "minutes", "seeds", "metric", "mode", "search", "samples", "sampler_seed",
             "eval_episodes", "demos", "parameters", "base")

@@ -40,9 +40,9 @@ import numpy as np
 
 from .._io import write_json, write_text
 from . import _ray
-from .spec import TRIAL_METRICS, SweepError, SweepSpec, TrialSpec
+from .spec import LEARNING_METRICS, TRIAL_METRICS, SweepError, SweepSpec, TrialSpec
 from .stats import one_at_a_time, seed_stats, sensitivity_table
-from .trial import read_final, run_trial
+from .trial import RUN_DIR, learning_metrics, read_final, run_trial
 
 SWEEP_FILE, SWEEP_JSON, SWEEP_CSV, SENSITIVITY_MD = "sweep.toml", "sweep.json", "sweep.csv", "sensitivity.md"
 SWEEP_FORMAT = 1
@@ -272,8 +272,11 @@ def trial_rows(out: Path, trials: list[TrialSpec]) -> list[dict[str, Any]]:
             status = "error"
         else:
             status = "unfinished"
+        metrics = dict((final or {}).get("metrics", {}))
+        if final is not None:  # how it learned, from its own training log
+            metrics.update(learning_metrics(out / t.id / RUN_DIR))
         row: dict[str, Any] = {"id": t.id, "point": t.point, "seed": t.seed, "config": t.values, "status": status,
-                               "metrics": (final or {}).get("metrics", {})}
+                               "metrics": metrics}
         for key in ("episodes", "env_steps", "updates", "train_s", "trial_s", "stopped_early", "budget_stopped",
                     "host", "ray_node"):
             row[key] = (final or {}).get(key)
@@ -301,7 +304,7 @@ def point_summary(spec: SweepSpec, rows: list[dict[str, Any]], seed: int = 0) ->
         done = [r for r in mine if r["status"] == "finished"]
         entry: dict[str, Any] = {"point": point, "config": mine[0]["config"], "n_seeds": len(mine),
                                  "n_finished": len(done), "metrics": {}}
-        for m in TRIAL_METRICS:
+        for m in (*TRIAL_METRICS, *LEARNING_METRICS):
             x = np.array([r["metrics"][m] for r in done if r["metrics"].get(m) is not None], dtype=float)
             entry["metrics"][m] = seed_stats(x, rng) if len(x) else None  # None: no seed had the metric defined
         out.append(entry)
@@ -323,11 +326,11 @@ def write_results(spec: SweepSpec, out: Path, trials: list[TrialSpec], *, wall_s
                "metric": spec.metric, "mode": spec.mode, "n_trials": n_trials, "n_finished": n_finished,
                "complete": n_finished == n_trials, "wall_s": wall_s, "ray": ray,
                "trials": rows, "points": points, "best": best}
-    from .plots import LABELS, SHOWN, heatmap, sensitivity
+    from .plots import LABELS, LEARNING_SHOWN, SHOWN, heatmap, sensitivity
 
     if spec.search == "one-at-a-time" and spec.parameters:
         summary["sensitivity"] = one_at_a_time(spec.baseline(), list(spec.parameters), rows,
-                                               list(dict.fromkeys([spec.metric, *SHOWN])))
+                                               list(dict.fromkeys([spec.metric, *SHOWN, *LEARNING_SHOWN])))
     write_json(out / SWEEP_JSON, summary)
     write_text(out / SWEEP_CSV, _csv(spec, rows))
     if "sensitivity" in summary:
@@ -345,7 +348,9 @@ def _sensitivity_md(spec: SweepSpec, summary: dict[str, Any], labels: dict[str, 
     return (f"# Sensitivity: {spec.preset} preset, {spec.episodes} episodes per trial, seeds {list(spec.seeds)}\n\n"
             f"{summary['n_finished']} of {summary['n_trials']} trials finished. One parameter moved at a time, the "
             f"others at the base point. Per value: the mean over seeds of each trial's evaluation "
-            f"({spec.eval_episodes} deterministic episodes). Test: {s['method']}; family-wise α = {s['alpha']}.\n\n"
+            f"({spec.eval_episodes} deterministic episodes) and, for the training rows, of its training log (the share "
+            f"of training episodes that passed; the episodes it trained: the stopping rule's episode, or the budget of "
+            f"{spec.episodes} where the rule never fired). Test: {s['method']}; family-wise α = {s['alpha']}.\n\n"
             + sensitivity_table(s, labels))
 
 
@@ -353,10 +358,11 @@ def _csv(spec: SweepSpec, rows: list[dict[str, Any]]) -> str:
     buf = io.StringIO()
     params = list(spec.parameters)
     w = csv.writer(buf, lineterminator="\n")
-    w.writerow(["id", "point", "seed", *params, "status", *TRIAL_METRICS, "episodes", "trial_s", "budget_stopped"])
+    metrics = (*TRIAL_METRICS, *LEARNING_METRICS)
+    w.writerow(["id", "point", "seed", *params, "status", *metrics, "episodes", "trial_s", "budget_stopped"])
     for r in rows:
         w.writerow([r["id"], r["point"], r["seed"], *(r["config"].get(p) for p in params), r["status"],
-                    *(r["metrics"].get(m, "") for m in TRIAL_METRICS), r["episodes"] if r["episodes"] is not None
+                    *(r["metrics"].get(m, "") for m in metrics), r["episodes"] if r["episodes"] is not None
                     else "", "" if r["trial_s"] is None else f"{r['trial_s']:.2f}",
                     "" if r["budget_stopped"] is None else r["budget_stopped"]])
     return buf.getvalue()

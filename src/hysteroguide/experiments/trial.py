@@ -22,8 +22,8 @@ from collections.abc import Callable
 from pathlib import Path
 from typing import Any
 
-from .._io import write_json
-from .spec import TRIAL_METRICS, TrialSpec
+from .._io import read_jsonl, write_json
+from .spec import LEARNING_METRICS, TRIAL_METRICS, TrialSpec
 
 FINAL_FILE, TRIAL_FILE, RUN_DIR = "final.json", "trial.json", "run"
 
@@ -47,6 +47,19 @@ def final_metrics(evaluation: Any) -> dict[str, float]:
            "eval/execution_time_s": s["execution_time_s"]["median"], "eval/force_fft": s["force_fft"]["median"]}
     # None where a metric is undefined (t_e of an evaluation without a success): flagged, never a number
     return {k: float(v) if v is not None and math.isfinite(v) else None for k, v in out.items()}
+
+
+def learning_metrics(run_dir: str | Path) -> dict[str, float | None]:
+    """:data:`~.spec.LEARNING_METRICS` from a training run's ``metrics.jsonl`` (None where it holds no episode)."""
+    path = Path(run_dir) / "metrics.jsonl"
+    rows = read_jsonl(path) if path.is_file() else []
+    episodes = [r for r in rows if "rollout/success" in r]
+    if not episodes:
+        return dict.fromkeys(LEARNING_METRICS)
+    n = len(episodes)
+    return {"train/success_rate": sum(float(r["rollout/success"]) for r in episodes) / n,
+            "train/time_limit_rate": sum(r.get("rollout/outcome") == "time_limit" for r in episodes) / n,
+            "train/episodes": float(max(int(r["episode"]) for r in episodes))}
 
 
 def run_trial(trial: TrialSpec, trial_dir: str | Path, *, report: Callable[[dict[str, Any]], None] | None = None,
