@@ -3,15 +3,17 @@ the output folder, meshing with a spinner and the progress bars."""
 
 from __future__ import annotations
 
+import time
 from collections.abc import Iterator
 from contextlib import ExitStack, contextmanager
+from datetime import timedelta
 from pathlib import Path
 from typing import Annotated, NoReturn
 
 import typer
 from rich.console import Console
 from rich.markup import escape
-from rich.progress import BarColumn, Progress, TextColumn, TimeElapsedColumn, TimeRemainingColumn
+from rich.progress import BarColumn, Progress, TaskID, TextColumn, TimeElapsedColumn, TimeRemainingColumn
 
 from ..anatomy import AnatomyError, AnatomyParams
 
@@ -94,14 +96,51 @@ def load_cohort(experts: Path | None):
         fail(f"--experts {experts}: {exc}")
 
 
+class LoggedProgress(Progress):
+    """A rich progress bar that, where the output is not a terminal (a log file, ``nohup``, CI), also prints a
+    line as a task advances -- at most one per ``every_s`` seconds per task, and always its last step -- since rich
+    draws a bar there only once, when it stops: a sweep of hours would otherwise log nothing until its end."""
+
+    def __init__(self, *columns, every_s: float = 10.0, **kwargs) -> None:
+        super().__init__(*columns, **kwargs)
+        self.every_s = every_s
+        self._logged: dict[TaskID, tuple[float, float]] = {}  # task -> (completed, time) of its last line
+
+    def update(self, task_id: TaskID, **kwargs) -> None:  # type: ignore[override]
+        super().update(task_id, **kwargs)
+        self._log(task_id)
+
+    def advance(self, task_id: TaskID, advance: float = 1) -> None:
+        super().advance(task_id, advance)
+        self._log(task_id)
+
+    def _log(self, task_id: TaskID) -> None:
+        if self.console.is_terminal:
+            return
+        task = next(t for t in self.tasks if t.id == task_id)
+        last_done, last_t = self._logged.get(task_id, (0.0, -float("inf")))
+        now = time.monotonic()
+        finished = task.total is not None and task.completed >= task.total
+        if task.completed == last_done or (now - last_t < self.every_s and not finished):
+            return
+        self._logged[task_id] = (task.completed, now)
+        stats = task.fields.get("stats", "")
+        total = "?" if task.total is None else f"{task.total:g}"
+        self.console.print(f"{task.description} {task.completed:g}/{total} after "
+                           f"{timedelta(seconds=int(task.elapsed or 0))}" + (f"  {stats}" if stats else ""),
+                           markup=False, highlight=False)
+
+
 def progress_bar() -> Progress:
-    return Progress(TextColumn("[bold]{task.description}"), BarColumn(), TextColumn("{task.completed}/{task.total}"),
-                    TimeElapsedColumn(), TimeRemainingColumn(), console=console, transient=False)
+    return LoggedProgress(TextColumn("[bold]{task.description}"), BarColumn(),
+                          TextColumn("{task.completed}/{task.total}"), TimeElapsedColumn(), TimeRemainingColumn(),
+                          console=console, transient=False)
 
 
 def training_bar() -> Progress:
-    return Progress(TextColumn("[bold]{task.description}"), BarColumn(), TextColumn("{task.completed}/{task.total}"),
-                    TextColumn("{task.fields[stats]}"), TimeElapsedColumn(), TimeRemainingColumn(), console=console)
+    return LoggedProgress(TextColumn("[bold]{task.description}"), BarColumn(),
+                          TextColumn("{task.completed}/{task.total}"), TextColumn("{task.fields[stats]}"),
+                          TimeElapsedColumn(), TimeRemainingColumn(), console=console)
 
 
 def check_address(address: str | None) -> None:
