@@ -344,6 +344,21 @@ def test_the_table_names_what_sets_each_point_apart():
     assert point_labels([{}], "grid") == ["-"]
 
 
+def test_a_resume_takes_the_same_sweep_with_edited_comments_and_refuses_another(tmp_path):
+    from hysteroguide.experiments.sweep import check_out, same_sweep
+
+    text = '# the study\npreset = "fast"\nepisodes = 2\nseeds = [0]\n[parameters]\n"reward.force" = [1.0, 4.0]\n'
+    out = tmp_path / "sweep"
+    out.mkdir()
+    (out / "sweep.toml").write_text(text)
+    edited = text.replace("# the study", "# the study, measured: 3 min a trial").replace("= [0]", "=[0]   # one")
+    check_out(out, edited, resume=True)  # the same sweep: comments and layout only
+    assert same_sweep(text, text) and not same_sweep(text, "# --smoke-test\n" + text)
+    for other in (text.replace("episodes = 2", "episodes = 3"), text.replace("4.0]", "8.0]"), "not = [toml"):
+        with pytest.raises(SweepError, match="another file"):
+            check_out(out, other, resume=True)
+
+
 def test_a_relative_demos_path_is_taken_from_the_sweep_files_folder(tmp_path, monkeypatch):
     from hysteroguide.experiments.spec import load_sweep
 

@@ -13,6 +13,7 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
+from matplotlib.ticker import NullFormatter  # noqa: E402
 
 from .._io import write_with  # noqa: E402
 from .spec import SweepSpec  # noqa: E402
@@ -57,6 +58,9 @@ def sensitivity(spec: SweepSpec, rows: list[dict[str, Any]], path: str | Path) -
                 ax.plot(xs, med, "-", color="#7a1f2b", lw=1.6, label="median over seeds")
             if log:
                 ax.set_xscale("log")
+                if len(xs) <= 12:  # the swept values themselves as the ticks, not log decades over each other
+                    ax.set_xticks(xs, [f"{x:g}" for x in xs])
+                    ax.xaxis.set_minor_formatter(NullFormatter())
             if j == 0:
                 ax.set_ylabel(LABELS.get(m, m))
             if i == len(metrics) - 1:

@@ -31,6 +31,7 @@ import io
 import json
 import threading
 import time
+import tomllib
 from collections.abc import Callable
 from dataclasses import dataclass
 from pathlib import Path
@@ -135,12 +136,24 @@ def check_out(out: Path, spec_text: str, resume: bool) -> None:
     if resume:
         if not stored.is_file():
             raise SweepError(f"--out {out}: no sweep to resume ({SWEEP_FILE} is missing)")
-        if stored.read_text() != spec_text:
+        if not same_sweep(stored.read_text(), spec_text):
             raise SweepError(f"--out {out}: the sweep there was started with another file ({stored}); a resume "
                              f"needs the same file -- start a new sweep in a new folder to change it")
     elif out.exists() and (not out.is_dir() or any(out.iterdir())):
         raise SweepError(f"--out {out}: already holds files; pass --resume to continue that sweep or choose a new "
                          f"folder")
+
+
+def same_sweep(a: str, b: str) -> bool:
+    """Whether two sweep files describe the same sweep: the same text, or the same TOML content with the same
+    ``--smoke-test`` marker (a comment or layout edited since the start does not stop a resume)."""
+    if a == b:
+        return True
+    marker = "# --smoke-test\n"
+    try:
+        return a.startswith(marker) == b.startswith(marker) and tomllib.loads(a) == tomllib.loads(b)
+    except tomllib.TOMLDecodeError:
+        return False
 
 
 def prepare(trials: list[TrialSpec], progress: Callable[[str, int, int], None] | None = None) -> None:
