@@ -22,7 +22,7 @@ from collections.abc import Callable
 from pathlib import Path
 from typing import Any
 
-from .._io import read_jsonl, write_json
+from .._io import write_json
 from .spec import LEARNING_METRICS, TRIAL_METRICS, TrialSpec
 
 FINAL_FILE, TRIAL_FILE, RUN_DIR = "final.json", "trial.json", "run"
@@ -51,8 +51,9 @@ def final_metrics(evaluation: Any) -> dict[str, float]:
 
 def learning_metrics(run_dir: str | Path) -> dict[str, float | None]:
     """:data:`~.spec.LEARNING_METRICS` from a training run's ``metrics.jsonl`` (None where it holds no episode)."""
-    path = Path(run_dir) / "metrics.jsonl"
-    rows = read_jsonl(path) if path.is_file() else []
+    from ..agents.trainer import METRICS_FILE, read_metrics
+
+    rows = read_metrics(run_dir) if (Path(run_dir) / METRICS_FILE).is_file() else []
     episodes = [r for r in rows if "rollout/success" in r]
     if not episodes:
         return dict.fromkeys(LEARNING_METRICS)
