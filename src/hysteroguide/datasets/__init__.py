@@ -11,21 +11,19 @@ Needs h5py (``pip install "minari[hdf5]"``).
 
 from __future__ import annotations
 
-from .images import ImageDemos, cached_demo_images, concat_image_demos, render_demo_images
-from .recorder import DEFAULT_INFO_KEYS, EpisodeRecorder, RecordedEpisode
-from .store import (
-    AUTHOR,
+from .demos import (
     DEFAULT_DATASET_ID,
     DatasetError,
-    DemoDataset,
     DemoEpisode,
     Demos,
     Transitions,
-    create_dataset,
     dataset_dir,
     disjoint_episode_ids,
     load_demos,
 )
+from .images import ImageDemos, cached_demo_images, concat_image_demos, render_demo_images
+from .recorder import DEFAULT_INFO_KEYS, EpisodeRecorder, RecordedEpisode
+from .store import AUTHOR, DemoDataset, create_dataset
 
 __all__ = [
     "AUTHOR",

@@ -4,7 +4,8 @@ A writer, under :func:`lock` (exclusive; readers take it shared), calls :func:`r
 writer, builds the next generation in :func:`sibling` ``(path, "tmp")`` (:func:`copy_generation` hard-links the
 immutable files and copies the folder written in place), fsyncs it (:func:`fsync_tree`) and makes it live with
 :func:`swap`: one ``renameat2(RENAME_EXCHANGE)`` on Linux, elsewhere two renames that the next :func:`recover` rolls
-back if a crash falls between them. Used by :mod:`hysteroguide.datasets.store`.
+back if a crash falls between them. Used by :mod:`hysteroguide.datasets.store` (the writer) and
+:mod:`hysteroguide.datasets.demos` (the readers' shared lock).
 """
 
 from __future__ import annotations

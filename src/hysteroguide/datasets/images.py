@@ -29,7 +29,7 @@ import numpy as np
 
 from .. import __version__
 from .._io import cache_dir, json_default, savez
-from .store import DatasetError, Demos, disjoint_episode_ids
+from .demos import DatasetError, Demos, disjoint_episode_ids
 
 PROPRIO_KEYS = ("pose", "force")  # the user observation's numbers beside the image, in the order stored
 IMAGE_CACHE_FORMAT = 1

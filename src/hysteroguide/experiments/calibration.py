@@ -77,7 +77,7 @@ def _summary(rs: list[dict[str, float]]) -> dict[str, float]:
 def calibrate(run: str | Path, n_episodes: int = 50, demos: Any = None) -> dict[str, Any]:
     """The critic of ``run``'s last checkpoint against the returns of its last ``n_episodes`` whole episodes, by
     how they ended (``kinds["terminated"]``, ``kinds["time_limit"]``); with ``demos`` (a
-    :class:`~hysteroguide.datasets.store.Transitions` with the rewards the run learned from) also on the expert episodes
+    :class:`~hysteroguide.datasets.demos.Transitions` with the rewards the run learned from) also on the expert episodes
     (``kinds["experts"]``: every one, terminated or not)."""
     from ..agents import SAC, TrainingError, load_checkpoint
     from ..agents.config import config_from_dict
