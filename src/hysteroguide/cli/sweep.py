@@ -40,13 +40,13 @@ def sweep(
     if summarise_only and not resume:
         fail("--summarise-only needs --resume (the results of a sweep already in --out)")
     try:
+        from ..experiments.sweep import SMOKE_TEST_MARKER, check_out
+
         spec = load_sweep(config)
         spec_text = config.read_text()
         if smoke_test:
             spec = spec.smoke()
-            spec_text = "# --smoke-test\n" + spec_text  # a resume must ask for the smoke test again
-        from ..experiments.sweep import check_out
-
+            spec_text = SMOKE_TEST_MARKER + spec_text  # a resume must ask for the smoke test again
         check_out(out.resolve(), spec_text, resume)
     except SweepError as exc:
         fail(str(exc))

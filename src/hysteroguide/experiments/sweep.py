@@ -144,14 +144,17 @@ def check_out(out: Path, spec_text: str, resume: bool) -> None:
                          f"folder")
 
 
+SMOKE_TEST_MARKER = "# --smoke-test\n"  # the first line of a stored sweep file that ran with --smoke-test
+
+
 def same_sweep(a: str, b: str) -> bool:
     """Whether two sweep files describe the same sweep: the same text, or the same TOML content with the same
     ``--smoke-test`` marker (a comment or layout edited since the start does not stop a resume)."""
     if a == b:
         return True
-    marker = "# --smoke-test\n"
     try:
-        return a.startswith(marker) == b.startswith(marker) and tomllib.loads(a) == tomllib.loads(b)
+        return (a.startswith(SMOKE_TEST_MARKER) == b.startswith(SMOKE_TEST_MARKER)
+                and tomllib.loads(a) == tomllib.loads(b))
     except tomllib.TOMLDecodeError:
         return False
 
